@@ -1,0 +1,545 @@
+//! The typed syntax tree of a `.asm` file.
+//!
+//! Every node carries the [`Span`] it was read from; values are kept as
+//! written (a number and its optional unit), so that the printer can give the
+//! file back and `sema` can report against what the user wrote. Statements
+//! (items, workcell members, joints, tasks, operations) carry the comments
+//! written before and after them, so comments travel with the statement when a
+//! program is re-ordered.
+
+pub use super::span::Span;
+
+/// A whole file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct File {
+    pub units: Option<UnitsDecl>,
+    pub items: Vec<Item>,
+    /// Comments after the last item.
+    pub trailing_comments: Vec<Comment>,
+}
+
+/// A comment, with its delimiters (`// …` or `/* … */`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comment {
+    pub text: String,
+    pub span: Span,
+}
+
+/// The comments attached to a statement.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Comments {
+    /// Comments on the lines before the statement.
+    pub leading: Vec<Comment>,
+    /// Comments on the statement's own line, or inside it.
+    pub trailing: Vec<Comment>,
+}
+
+/// A name as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ident {
+    pub name: String,
+    pub span: Span,
+}
+
+/// `units mm deg`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitsDecl {
+    pub units: Vec<UnitName>,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// A unit as written, with its span.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnitName {
+    pub unit: Unit,
+    pub span: Span,
+}
+
+/// A top-level declaration.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Item {
+    Solid(SolidDecl),
+    Part(PartDecl),
+    Workcell(Workcell),
+    Program(Program),
+}
+
+/// `solid Name = csg`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolidDecl {
+    pub name: Ident,
+    pub body: Csg,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// `part Name = csg`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartDecl {
+    pub name: Ident,
+    pub body: Csg,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+// ───────────────────────────── CSG ─────────────────────────────
+
+/// A CSG expression.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Csg {
+    pub kind: CsgKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum CsgKind {
+    Primitive(Primitive),
+    /// A named solid (or, wrongly, some other name: `sema` says which).
+    Ref(Ident),
+    Boolean {
+        op: BoolOp,
+        lhs: Box<Csg>,
+        rhs: Box<Csg>,
+    },
+    Transformed {
+        solid: Box<Csg>,
+        transform: Transform,
+    },
+}
+
+/// A regularized Boolean set operation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoolOp {
+    Union,
+    Difference,
+    Intersection,
+}
+
+impl BoolOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BoolOp::Union => "+",
+            BoolOp::Difference => "-",
+            BoolOp::Intersection => "&",
+        }
+    }
+
+    /// Binding strength: `&` binds tighter than `+` and `-`.
+    pub fn precedence(self) -> u8 {
+        match self {
+            BoolOp::Union | BoolOp::Difference => 1,
+            BoolOp::Intersection => 2,
+        }
+    }
+}
+
+/// A primitive solid, in its own frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Primitive {
+    pub kind: PrimitiveKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PrimitiveKind {
+    /// `box(x, y, z)`: the box `[0, x] × [0, y] × [0, z]`.
+    Box { size: [Quantity; 3] },
+    /// `cylinder(r: r, h: h)`: a disc of radius `r` about the z axis, `z ∈ [0, h]`.
+    Cylinder { radius: Quantity, height: Quantity },
+    /// `prism([(x, y), …], h: h)`: the polygon extruded over `z ∈ [0, h]`.
+    Prism { polygon: Polygon, height: Quantity },
+}
+
+/// A polygon's vertices, in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Polygon {
+    pub points: Vec<Point2>,
+    pub span: Span,
+}
+
+/// A rigid transform applied to a solid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Transform {
+    pub kind: TransformKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TransformKind {
+    Translate(Point3),
+    Rotate { axis: Axis, angle: Quantity },
+}
+
+// ─────────────────────────── workcell ───────────────────────────
+
+/// `workcell Name { … }`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Workcell {
+    pub name: Ident,
+    pub members: Vec<Member>,
+    /// Comments before the closing brace.
+    pub inner_comments: Vec<Comment>,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// A statement of a workcell.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Member {
+    pub kind: MemberKind,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum MemberKind {
+    /// `table Name = csg`.
+    Table {
+        name: Ident,
+        body: Csg,
+    },
+    Robot(Robot),
+    /// `gripper Name opening lo..hi actuation t`.
+    Gripper {
+        name: Ident,
+        props: Vec<GripperProp>,
+    },
+    /// `stock Part at pose`.
+    Stock {
+        part: Ident,
+        pose: Pose,
+    },
+    /// `home j v, …`.
+    Home {
+        values: Vec<JointValue>,
+    },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum GripperProp {
+    Opening(Range),
+    Actuation(Quantity),
+}
+
+/// `j v` in a `home` list.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointValue {
+    pub joint: Ident,
+    pub value: Quantity,
+    pub span: Span,
+}
+
+/// `robot Name kind [at pose] { … }`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    pub name: Ident,
+    pub kind: RobotKind,
+    pub kind_span: Span,
+    pub base: Option<Pose>,
+    pub members: Vec<RobotMember>,
+    pub inner_comments: Vec<Comment>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RobotKind {
+    Cylindrical,
+    Serial,
+}
+
+impl RobotKind {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            RobotKind::Cylindrical => "cylindrical",
+            RobotKind::Serial => "serial",
+        }
+    }
+}
+
+/// A statement of a robot block.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotMember {
+    pub kind: RobotMemberKind,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum RobotMemberKind {
+    /// `d1 600`.
+    Param {
+        name: Ident,
+        value: Quantity,
+    },
+    Joint(Joint),
+    /// `tool (x, y, z)`.
+    Tool(Point3),
+}
+
+/// `joint name kind axis [at offset] props…`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    pub name: Ident,
+    pub kind: JointKind,
+    pub kind_span: Span,
+    pub axis: Axis,
+    pub offset: Option<Point3>,
+    pub props: Vec<JointProp>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+impl JointKind {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum JointProp {
+    Range(Range),
+    Limit {
+        kind: LimitKind,
+        value: Quantity,
+        span: Span,
+    },
+}
+
+/// Which derivative of a joint's motion a limit bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimitKind {
+    Velocity,
+    Acceleration,
+    Jerk,
+}
+
+impl LimitKind {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            LimitKind::Velocity => "vmax",
+            LimitKind::Acceleration => "amax",
+            LimitKind::Jerk => "jmax",
+        }
+    }
+}
+
+// ─────────────────────────── program ───────────────────────────
+
+/// `program Name on Cell { tasks }`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    pub name: Ident,
+    pub cell: Ident,
+    pub tasks: Vec<Task>,
+    pub inner_comments: Vec<Comment>,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// `Label "description" { operations }` — an assembly task (AT).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Task {
+    pub label: Ident,
+    pub description: Option<StringLit>,
+    pub ops: Vec<Operation>,
+    pub inner_comments: Vec<Comment>,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// A string literal, unescaped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StringLit {
+    pub value: String,
+    pub span: Span,
+}
+
+/// An elementary robot task operation (ERATO).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Operation {
+    pub kind: OpKind,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum OpKind {
+    /// `pick P`.
+    Pick { part: Ident },
+    /// `move P [via a, b] to pose [linear]`.
+    Move {
+        part: Ident,
+        via: Vec<Point3>,
+        to: Pose,
+        linear: bool,
+    },
+    /// `rotate P by angle about axis`.
+    Rotate {
+        part: Ident,
+        angle: Quantity,
+        axis: Axis,
+    },
+    /// `place P on S, … at pose [along axis] [with compliance]`.
+    Place {
+        part: Ident,
+        supports: Vec<Ident>,
+        at: Pose,
+        along: Option<Axis>,
+        compliance: bool,
+    },
+}
+
+impl OpKind {
+    /// The part the operation acts on.
+    pub fn part(&self) -> &Ident {
+        match self {
+            OpKind::Pick { part }
+            | OpKind::Move { part, .. }
+            | OpKind::Rotate { part, .. }
+            | OpKind::Place { part, .. } => part,
+        }
+    }
+
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            OpKind::Pick { .. } => "pick",
+            OpKind::Move { .. } => "move",
+            OpKind::Rotate { .. } => "rotate",
+            OpKind::Place { .. } => "place",
+        }
+    }
+}
+
+// ─────────────────────────── values ───────────────────────────
+
+/// A number and the unit written after it, if any.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quantity {
+    pub value: f64,
+    pub unit: Option<Unit>,
+    pub span: Span,
+}
+
+/// A unit: a base unit, optionally per second, squared or cubed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Unit {
+    pub base: BaseUnit,
+    /// 0 for `mm`, 1 for `mm/s`, 2 for `mm/s2`, 3 for `mm/s3`.
+    pub per_second: u8,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BaseUnit {
+    Millimetre,
+    Centimetre,
+    Metre,
+    Degree,
+    Radian,
+    Second,
+    Millisecond,
+}
+
+impl BaseUnit {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BaseUnit::Millimetre => "mm",
+            BaseUnit::Centimetre => "cm",
+            BaseUnit::Metre => "m",
+            BaseUnit::Degree => "deg",
+            BaseUnit::Radian => "rad",
+            BaseUnit::Second => "s",
+            BaseUnit::Millisecond => "ms",
+        }
+    }
+}
+
+impl std::fmt::Display for Unit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.base.symbol())?;
+        match self.per_second {
+            0 => Ok(()),
+            1 => f.write_str("/s"),
+            n => write!(f, "/s{n}"),
+        }
+    }
+}
+
+/// `lo..hi`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub lo: Quantity,
+    pub hi: Quantity,
+    pub span: Span,
+}
+
+/// `(x, y, z)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point3 {
+    pub coords: [Quantity; 3],
+    pub span: Span,
+}
+
+/// `(x, y)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point2 {
+    pub coords: [Quantity; 2],
+    pub span: Span,
+}
+
+/// `(x, y, z) [yaw a]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    pub position: Point3,
+    pub yaw: Option<Quantity>,
+    pub span: Span,
+}
+
+/// A coordinate axis with a sense: `x`, `-y`, `+z`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Axis {
+    pub dim: Dim,
+    /// `-x` rather than `x` (or `+x`, which means the same).
+    pub negative: bool,
+    pub span: Span,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dim {
+    X,
+    Y,
+    Z,
+}
+
+impl Dim {
+    pub fn index(self) -> usize {
+        match self {
+            Dim::X => 0,
+            Dim::Y => 1,
+            Dim::Z => 2,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Dim::X => "x",
+            Dim::Y => "y",
+            Dim::Z => "z",
+        }
+    }
+}
+
+impl std::fmt::Display for Axis {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.negative {
+            f.write_str("-")?;
+        }
+        f.write_str(self.dim.name())
+    }
+}

@@ -1,0 +1,312 @@
+//! Syntax diagnostics (`asmc::E00xx`) and the pest → miette bridge.
+
+use super::parser::Rule;
+use super::span::Span;
+use miette::Diagnostic;
+use thiserror::Error;
+
+/// A problem found while reading a file.
+#[derive(Clone, Debug, Diagnostic, Error, PartialEq)]
+pub enum SyntaxError {
+    #[error("{message}")]
+    #[diagnostic(code(asmc::E0001))]
+    Parse {
+        message: String,
+        #[label("{label}")]
+        span: Span,
+        label: String,
+        #[help]
+        help: Option<String>,
+    },
+
+    #[error("`{primitive}` has no argument `{name}`")]
+    #[diagnostic(code(asmc::E0002))]
+    UnknownArgument {
+        primitive: &'static str,
+        name: String,
+        #[label("unknown argument")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{primitive}` is missing its {what}")]
+    #[diagnostic(code(asmc::E0003))]
+    MissingArgument {
+        primitive: &'static str,
+        what: &'static str,
+        #[label("needs the {what}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{primitive}` takes {expected}")]
+    #[diagnostic(code(asmc::E0004))]
+    UnexpectedArgument {
+        primitive: &'static str,
+        expected: &'static str,
+        #[label("not expected here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("argument `{name}` is given twice")]
+    #[diagnostic(
+        code(asmc::E0005),
+        help("remove one of the two; each argument is given once")
+    )]
+    DuplicateArgument {
+        name: String,
+        #[label("given again here")]
+        span: Span,
+        #[label("first given here")]
+        first: Span,
+    },
+
+    #[error("the number `{text}` is too large to represent")]
+    #[diagnostic(
+        code(asmc::E0006),
+        help("numbers must be finite; write the value in a larger unit, or check for a typo")
+    )]
+    NumberOutOfRange {
+        text: String,
+        #[label("not a finite number")]
+        span: Span,
+    },
+
+    #[error("internal error: the parser built a tree the compiler does not understand ({detail})")]
+    #[diagnostic(
+        code(asmc::E0099),
+        help("this is a bug in asmc; please report it with the file that caused it")
+    )]
+    Malformed {
+        detail: String,
+        #[label("here")]
+        span: Span,
+    },
+}
+
+impl SyntaxError {
+    pub(crate) fn malformed(detail: impl Into<String>, span: Span) -> SyntaxError {
+        SyntaxError::Malformed {
+            detail: detail.into(),
+            span,
+        }
+    }
+
+    /// Translate a pest error into a diagnostic that names what was expected in words.
+    pub(crate) fn from_pest(err: &pest::error::Error<Rule>, source: &str) -> SyntaxError {
+        let offset = match err.location {
+            pest::error::InputLocation::Pos(p) => p,
+            pest::error::InputLocation::Span((s, _)) => s,
+        };
+        let mut expected: Vec<String> = Vec::new();
+        let mut push = |s: String| {
+            if !expected.contains(&s) {
+                expected.push(s);
+            }
+        };
+        if let pest::error::ErrorVariant::ParsingError { positives, .. } = &err.variant {
+            for rule in positives {
+                if let Some(phrase) = describe(*rule) {
+                    push(phrase.to_string());
+                }
+            }
+        }
+        if let Some(attempts) = err.parse_attempts() {
+            // `ParsingToken` is not exported; literal tokens are its `Sensitive` variant.
+            for token in attempts.expected_tokens() {
+                if format!("{token:?}").starts_with("Sensitive") {
+                    push(format!("`{token}`"));
+                }
+            }
+        }
+        let found = found_at(source, offset);
+        let span = Span::new(offset, offset + found.len());
+        let message = match expected.as_slice() {
+            [] => format!("unexpected {}", found_phrase(&found)),
+            list => format!("expected {}, found {}", join_or(list), found_phrase(&found)),
+        };
+        let label = if expected.is_empty() {
+            "unexpected here".to_string()
+        } else {
+            format!("expected {}", join_or(&expected))
+        };
+        let help = hint(&found, &expected);
+        SyntaxError::Parse {
+            message,
+            span,
+            label,
+            help,
+        }
+    }
+}
+
+/// The token found at `offset`: a word, a number, one symbol, or nothing at the end.
+fn found_at(source: &str, offset: usize) -> String {
+    let rest = source.get(offset..).unwrap_or("");
+    let mut chars = rest.chars();
+    let Some(first) = chars.next() else {
+        return String::new();
+    };
+    if first.is_alphanumeric() || first == '_' {
+        rest.chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '.')
+            .collect()
+    } else {
+        first.to_string()
+    }
+}
+
+fn found_phrase(found: &str) -> String {
+    match found {
+        "" => "the end of the file".to_string(),
+        "\n" | "\r" => "the end of the line".to_string(),
+        s => format!("`{s}`"),
+    }
+}
+
+fn hint(found: &str, expected: &[String]) -> Option<String> {
+    let wants = |s: &str| expected.iter().any(|e| e == s);
+    if found.is_empty() && wants("`}`") {
+        return Some("a block opened with `{` is not closed; add the missing `}`".into());
+    }
+    if KEYWORDS.contains(&found) && wants("a name") {
+        return Some(format!(
+            "`{found}` is a keyword and cannot be used as a name"
+        ));
+    }
+    if wants("a unit such as `mm` or `deg`") || wants("a number") {
+        return Some("numbers are written like `40`, `-2.5` or `1e3`, optionally followed by a unit: `40 mm`, `90 deg`, `300 mm/s`".into());
+    }
+    None
+}
+
+const KEYWORDS: &[&str] = &[
+    "about",
+    "actuation",
+    "along",
+    "amax",
+    "at",
+    "box",
+    "by",
+    "compliance",
+    "cylinder",
+    "cylindrical",
+    "gripper",
+    "home",
+    "jmax",
+    "joint",
+    "linear",
+    "move",
+    "on",
+    "opening",
+    "part",
+    "pick",
+    "place",
+    "prism",
+    "prismatic",
+    "program",
+    "range",
+    "revolute",
+    "robot",
+    "rotate",
+    "serial",
+    "solid",
+    "stock",
+    "table",
+    "to",
+    "tool",
+    "translate",
+    "units",
+    "via",
+    "vmax",
+    "with",
+    "workcell",
+    "yaw",
+];
+
+fn join_or(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {}", init.join(", "), last),
+    }
+}
+
+/// How a rule reads in "expected …"; `None` for rules that never stand alone.
+fn describe(rule: Rule) -> Option<&'static str> {
+    use Rule::*;
+    Some(match rule {
+        EOI => "the end of the file",
+        units_decl | kw_units => "`units`",
+        solid_decl | kw_solid => "`solid`",
+        part_decl | kw_part => "`part`",
+        workcell | kw_workcell => "`workcell`",
+        program | kw_program => "`program`",
+        table_decl | kw_table => "`table`",
+        robot_decl | kw_robot => "`robot`",
+        robot_kind => "a robot kind (`cylindrical` or `serial`)",
+        robot_param => "a robot dimension such as `d1 600`",
+        joint_decl | kw_joint => "`joint`",
+        joint_kind => "a joint kind (`revolute` or `prismatic`)",
+        range_prop | kw_range => "`range`",
+        limit_prop | limit_kind => "a limit (`vmax`, `amax` or `jmax`)",
+        tool_decl | kw_tool => "`tool`",
+        gripper_decl | kw_gripper => "`gripper`",
+        opening_prop | kw_opening => "`opening`",
+        actuation_prop | kw_actuation => "`actuation`",
+        stock_decl | kw_stock => "`stock`",
+        home_decl | kw_home => "`home`",
+        joint_value => "a joint value such as `a2 300`",
+        task => "an assembly task such as `AT1 \"…\" { … }`",
+        pick_op | kw_pick => "`pick`",
+        move_op | kw_move => "`move`",
+        rotate_op => "`rotate`",
+        place_op | kw_place => "`place`",
+        via | kw_via => "`via`",
+        linear | kw_linear => "`linear`",
+        ident_list => "a list of names",
+        along | kw_along => "`along`",
+        compliance | kw_with => "`with compliance`",
+        kw_compliance => "`compliance`",
+        csg => "a solid",
+        union_op | difference_op | intersection_op => "an operator (`+`, `-` or `&`)",
+        placement => "`@`",
+        primitive | primitive_name => "a primitive (`box`, `cylinder` or `prism`)",
+        argument => "an argument",
+        polygon => "a polygon such as `[(0, 0), (10, 0), (0, 10)]`",
+        translate | kw_translate => "`translate`",
+        rotate | kw_rotate => "`rotate`",
+        pose => "a pose such as `(250, 0, 0)`",
+        point3 => "a point such as `(250, 0, 0)`",
+        point2 => "a point such as `(10, 0)`",
+        range => "a range such as `0..580`",
+        quantity | number => "a number",
+        axis => "an axis (`x`, `y`, `z`, `-x`, …)",
+        unit | unit_base => "a unit such as `mm` or `deg`",
+        string | string_body => "a description in double quotes",
+        ident => "a name",
+        kw_about => "`about`",
+        kw_amax => "`amax`",
+        kw_at => "`at`",
+        kw_box => "`box`",
+        kw_by => "`by`",
+        kw_cylinder => "`cylinder`",
+        kw_cylindrical => "`cylindrical`",
+        kw_jmax => "`jmax`",
+        kw_on => "`on`",
+        kw_prism => "`prism`",
+        kw_prismatic => "`prismatic`",
+        kw_revolute => "`revolute`",
+        kw_serial => "`serial`",
+        kw_to => "`to`",
+        kw_vmax => "`vmax`",
+        kw_yaw => "`yaw`",
+        file | keyword | COMMENT | WHITESPACE | item | workcell_member | robot_member
+        | joint_prop | gripper_prop | operation | csg_term | csg_infix | csg_primary
+        | transform | ident_char => return None,
+    })
+}

@@ -1,0 +1,18 @@
+//! Phase 1: text → typed syntax tree, and the canonical printer back to text.
+//!
+//! The grammar is `grammar/asm.pest`. [`parse`] builds a [`ast::File`] with a
+//! span on every node or returns every syntax diagnostic (`asmc::E00xx`);
+//! [`print`] gives the canonical text, and `parse(print(f)) == f`.
+
+mod args;
+pub mod ast;
+mod comments;
+pub mod error;
+mod parser;
+pub mod printer;
+mod span;
+
+pub use error::SyntaxError;
+pub use parser::parse;
+pub use printer::print;
+pub use span::Span;

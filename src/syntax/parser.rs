@@ -1,0 +1,815 @@
+//! pest → typed AST, in one pass: one function per grammar rule.
+//!
+//! No pest pair leaves this module. A tree the grammar cannot produce is a
+//! [`SyntaxError::Malformed`], never a panic.
+
+use super::args::{ArgValue, PrimitiveArgs};
+use super::ast::*;
+use super::comments::CommentQueue;
+use super::error::SyntaxError;
+use pest::Parser;
+use pest::iterators::{Pair, Pairs};
+use pest::pratt_parser::{Assoc, Op, PrattParser};
+use std::cell::RefCell;
+use std::sync::LazyLock;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/asm.pest"]
+pub(crate) struct AsmParser;
+
+/// Parse a whole file. Returns every syntax diagnostic found.
+pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
+    pest::set_error_detail(true);
+    let pairs = match AsmParser::parse(Rule::file, source) {
+        Ok(pairs) => pairs,
+        Err(err) => return Err(vec![SyntaxError::from_pest(&err, source)]),
+    };
+    let comments = CommentQueue::collect(pairs.clone().flatten(), source);
+    let builder = Builder {
+        source,
+        comments: RefCell::new(comments),
+        errors: RefCell::new(Vec::new()),
+    };
+    let file = pairs
+        .into_iter()
+        .next()
+        .ok_or_else(|| SyntaxError::malformed("empty parse", Span::new(0, 0)))
+        .and_then(|pair| builder.file(pair));
+    let mut errors = builder.errors.into_inner();
+    match file {
+        Ok(file) if errors.is_empty() => Ok(file),
+        Ok(_) => Err(errors),
+        Err(err) => {
+            errors.push(err);
+            Err(errors)
+        }
+    }
+}
+
+type Result<T> = std::result::Result<T, SyntaxError>;
+
+struct Builder<'s> {
+    source: &'s str,
+    comments: RefCell<CommentQueue>,
+    /// Problems that do not stop the walk (bad arguments, huge numbers).
+    errors: RefCell<Vec<SyntaxError>>,
+}
+
+static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
+    PrattParser::new()
+        .op(Op::infix(Rule::union_op, Assoc::Left) | Op::infix(Rule::difference_op, Assoc::Left))
+        .op(Op::infix(Rule::intersection_op, Assoc::Left))
+        .op(Op::postfix(Rule::placement))
+});
+
+/// The children of a pair that carry meaning: comments and keywords dropped.
+fn kids(pair: Pair<'_, Rule>) -> Children<'_> {
+    Children {
+        span: pair.as_span().into(),
+        rule: pair.as_rule(),
+        inner: pair.into_inner(),
+    }
+}
+
+struct Children<'i> {
+    span: Span,
+    rule: Rule,
+    inner: Pairs<'i, Rule>,
+}
+
+impl<'i> Iterator for Children<'i> {
+    type Item = Pair<'i, Rule>;
+
+    fn next(&mut self) -> Option<Pair<'i, Rule>> {
+        self.inner.by_ref().find(|p| !is_trivia(p.as_rule()))
+    }
+}
+
+impl<'i> Children<'i> {
+    /// The next child, which must follow the rule `rule`.
+    fn expect(&mut self, rule: Rule) -> Result<Pair<'i, Rule>> {
+        match self.next() {
+            Some(p) if p.as_rule() == rule => Ok(p),
+            Some(p) => Err(SyntaxError::malformed(
+                format!(
+                    "{:?} where {:?} was expected in {:?}",
+                    p.as_rule(),
+                    rule,
+                    self.rule
+                ),
+                p.as_span().into(),
+            )),
+            None => Err(SyntaxError::malformed(
+                format!("missing {:?} in {:?}", rule, self.rule),
+                self.span,
+            )),
+        }
+    }
+
+    /// The next child if it follows the rule `rule`.
+    fn optional(&mut self, rule: Rule) -> Option<Pair<'i, Rule>> {
+        let mut peek = self.inner.clone();
+        let next = peek.find(|p| !is_trivia(p.as_rule()))?;
+        if next.as_rule() == rule {
+            self.inner = peek;
+            Some(next)
+        } else {
+            None
+        }
+    }
+}
+
+fn is_trivia(rule: Rule) -> bool {
+    use Rule::*;
+    matches!(
+        rule,
+        COMMENT
+            | EOI
+            | kw_about
+            | kw_actuation
+            | kw_along
+            | kw_amax
+            | kw_at
+            | kw_box
+            | kw_by
+            | kw_compliance
+            | kw_cylinder
+            | kw_cylindrical
+            | kw_gripper
+            | kw_home
+            | kw_jmax
+            | kw_joint
+            | kw_linear
+            | kw_move
+            | kw_on
+            | kw_opening
+            | kw_part
+            | kw_pick
+            | kw_place
+            | kw_prism
+            | kw_prismatic
+            | kw_program
+            | kw_range
+            | kw_revolute
+            | kw_robot
+            | kw_rotate
+            | kw_serial
+            | kw_solid
+            | kw_stock
+            | kw_table
+            | kw_to
+            | kw_tool
+            | kw_translate
+            | kw_units
+            | kw_via
+            | kw_vmax
+            | kw_with
+            | kw_workcell
+            | kw_yaw
+    )
+}
+
+fn unexpected(pair: &Pair<'_, Rule>, context: &str) -> SyntaxError {
+    SyntaxError::malformed(
+        format!("unexpected {:?} in {context}", pair.as_rule()),
+        pair.as_span().into(),
+    )
+}
+
+impl Builder<'_> {
+    /// The span of a pair without the whitespace and comments pest leaves at
+    /// its end (a rule ending in a repetition swallows the trivia after it).
+    fn span(&self, pair: &Pair<'_, Rule>) -> Span {
+        let start = pair.as_span().start();
+        let mut end = pair.as_span().end();
+        loop {
+            let trimmed = self.source[start..end].trim_end().len() + start;
+            end = match self.comments.borrow().ending_at(trimmed) {
+                Some(comment_start) if comment_start >= start => comment_start,
+                _ => break Span::new(start, trimmed),
+            };
+        }
+    }
+
+    fn push_error(&self, err: SyntaxError) {
+        self.errors.borrow_mut().push(err);
+    }
+
+    /// Comments before a statement starting at `span.start`.
+    fn leading(&self, span: Span) -> Vec<Comment> {
+        self.comments.borrow_mut().before(span.start)
+    }
+
+    /// The comments of a statement: those before it (`leading`), and those
+    /// inside it or after it on its last line. A `//` comment inside a
+    /// statement runs to the end of its line, so it moves before the statement.
+    fn attach(&self, mut leading: Vec<Comment>, span: Span) -> Comments {
+        let mut inside = self.comments.borrow_mut().trailing(span.end);
+        let last = inside.pop();
+        let (line, mut trailing): (Vec<_>, Vec<_>) = inside.into_iter().partition(Comment::is_line);
+        leading.extend(line);
+        trailing.extend(last);
+        Comments { leading, trailing }
+    }
+
+    /// Comments before the closing brace of a block ending at `span.end`.
+    fn inner(&self, span: Span) -> Vec<Comment> {
+        self.comments
+            .borrow_mut()
+            .before(span.end.saturating_sub(1))
+    }
+
+    fn file(&self, pair: Pair<'_, Rule>) -> Result<File> {
+        let mut units = None;
+        let mut items = Vec::new();
+        for child in kids(pair) {
+            match child.as_rule() {
+                Rule::units_decl => units = Some(self.units_decl(child)?),
+                Rule::solid_decl => items.push(Item::Solid(self.solid_decl(child)?)),
+                Rule::part_decl => items.push(Item::Part(self.part_decl(child)?)),
+                Rule::workcell => items.push(Item::Workcell(self.workcell(child)?)),
+                Rule::program => items.push(Item::Program(self.program(child)?)),
+                _ => return Err(unexpected(&child, "a file")),
+            }
+        }
+        let trailing_comments = self.comments.borrow_mut().rest();
+        Ok(File {
+            units,
+            items,
+            trailing_comments,
+        })
+    }
+
+    fn units_decl(&self, pair: Pair<'_, Rule>) -> Result<UnitsDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let units = kids(pair)
+            .map(|p| {
+                let span = self.span(&p);
+                self.unit(p).map(|unit| UnitName { unit, span })
+            })
+            .collect::<Result<_>>()?;
+        let comments = self.attach(leading, span);
+        Ok(UnitsDecl {
+            units,
+            span,
+            comments,
+        })
+    }
+
+    fn solid_decl(&self, pair: Pair<'_, Rule>) -> Result<SolidDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let body = self.csg(k.expect(Rule::csg)?)?;
+        let comments = self.attach(leading, span);
+        Ok(SolidDecl {
+            name,
+            body,
+            span,
+            comments,
+        })
+    }
+
+    fn part_decl(&self, pair: Pair<'_, Rule>) -> Result<PartDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let body = self.csg(k.expect(Rule::csg)?)?;
+        let comments = self.attach(leading, span);
+        Ok(PartDecl {
+            name,
+            body,
+            span,
+            comments,
+        })
+    }
+
+    // ─────────────────────────── workcell ───────────────────────────
+
+    fn workcell(&self, pair: Pair<'_, Rule>) -> Result<Workcell> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let members = k.map(|m| self.member(m)).collect::<Result<_>>()?;
+        let inner_comments = self.inner(span);
+        let comments = self.attach(leading, span);
+        Ok(Workcell {
+            name,
+            members,
+            inner_comments,
+            span,
+            comments,
+        })
+    }
+
+    fn member(&self, pair: Pair<'_, Rule>) -> Result<Member> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let rule = pair.as_rule();
+        let mut k = kids(pair.clone());
+        let kind = match rule {
+            Rule::table_decl => MemberKind::Table {
+                name: self.ident(k.expect(Rule::ident)?),
+                body: self.csg(k.expect(Rule::csg)?)?,
+            },
+            Rule::robot_decl => MemberKind::Robot(self.robot(k, span)?),
+            Rule::gripper_decl => {
+                let name = self.ident(k.expect(Rule::ident)?);
+                let props = k
+                    .map(|p| match p.as_rule() {
+                        Rule::opening_prop => Ok(GripperProp::Opening(
+                            self.range(kids(p).expect(Rule::range)?)?,
+                        )),
+                        Rule::actuation_prop => Ok(GripperProp::Actuation(
+                            self.quantity(kids(p).expect(Rule::quantity)?)?,
+                        )),
+                        _ => Err(unexpected(&p, "a gripper")),
+                    })
+                    .collect::<Result<_>>()?;
+                MemberKind::Gripper { name, props }
+            }
+            Rule::stock_decl => MemberKind::Stock {
+                part: self.ident(k.expect(Rule::ident)?),
+                pose: self.pose(k.expect(Rule::pose)?)?,
+            },
+            Rule::home_decl => MemberKind::Home {
+                values: k.map(|v| self.joint_value(v)).collect::<Result<_>>()?,
+            },
+            _ => return Err(unexpected(&pair, "a workcell")),
+        };
+        let comments = self.attach(leading, span);
+        Ok(Member {
+            kind,
+            span,
+            comments,
+        })
+    }
+
+    fn joint_value(&self, pair: Pair<'_, Rule>) -> Result<JointValue> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        Ok(JointValue {
+            joint: self.ident(k.expect(Rule::ident)?),
+            value: self.quantity(k.expect(Rule::quantity)?)?,
+            span,
+        })
+    }
+
+    fn robot(&self, mut k: Children<'_>, span: Span) -> Result<Robot> {
+        let name = self.ident(k.expect(Rule::ident)?);
+        let kind_pair = k.expect(Rule::robot_kind)?;
+        let kind_span = self.span(&kind_pair);
+        let kind = match kind_pair.as_str() {
+            "cylindrical" => RobotKind::Cylindrical,
+            "serial" => RobotKind::Serial,
+            _ => return Err(unexpected(&kind_pair, "a robot kind")),
+        };
+        let base = k.optional(Rule::pose).map(|p| self.pose(p)).transpose()?;
+        let members = k.map(|m| self.robot_member(m)).collect::<Result<_>>()?;
+        let inner_comments = self.inner(span);
+        Ok(Robot {
+            name,
+            kind,
+            kind_span,
+            base,
+            members,
+            inner_comments,
+        })
+    }
+
+    fn robot_member(&self, pair: Pair<'_, Rule>) -> Result<RobotMember> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let rule = pair.as_rule();
+        let mut k = kids(pair.clone());
+        let kind = match rule {
+            Rule::robot_param => RobotMemberKind::Param {
+                name: self.ident(k.expect(Rule::ident)?),
+                value: self.quantity(k.expect(Rule::quantity)?)?,
+            },
+            Rule::tool_decl => RobotMemberKind::Tool(self.point3(k.expect(Rule::point3)?)?),
+            Rule::joint_decl => RobotMemberKind::Joint(self.joint(k)?),
+            _ => return Err(unexpected(&pair, "a robot")),
+        };
+        let comments = self.attach(leading, span);
+        Ok(RobotMember {
+            kind,
+            span,
+            comments,
+        })
+    }
+
+    fn joint(&self, mut k: Children<'_>) -> Result<Joint> {
+        let name = self.ident(k.expect(Rule::ident)?);
+        let kind_pair = k.expect(Rule::joint_kind)?;
+        let kind_span = self.span(&kind_pair);
+        let kind = match kind_pair.as_str() {
+            "revolute" => JointKind::Revolute,
+            "prismatic" => JointKind::Prismatic,
+            _ => return Err(unexpected(&kind_pair, "a joint kind")),
+        };
+        let axis = self.axis(k.expect(Rule::axis)?)?;
+        let offset = k
+            .optional(Rule::point3)
+            .map(|p| self.point3(p))
+            .transpose()?;
+        let props = k
+            .map(|p| match p.as_rule() {
+                Rule::range_prop => Ok(JointProp::Range(self.range(kids(p).expect(Rule::range)?)?)),
+                Rule::limit_prop => {
+                    let span = self.span(&p);
+                    let mut lk = kids(p);
+                    let kind_pair = lk.expect(Rule::limit_kind)?;
+                    let kind = match kind_pair.as_str() {
+                        "vmax" => LimitKind::Velocity,
+                        "amax" => LimitKind::Acceleration,
+                        "jmax" => LimitKind::Jerk,
+                        _ => return Err(unexpected(&kind_pair, "a limit")),
+                    };
+                    let value = self.quantity(lk.expect(Rule::quantity)?)?;
+                    Ok(JointProp::Limit { kind, value, span })
+                }
+                _ => Err(unexpected(&p, "a joint")),
+            })
+            .collect::<Result<_>>()?;
+        Ok(Joint {
+            name,
+            kind,
+            kind_span,
+            axis,
+            offset,
+            props,
+        })
+    }
+
+    // ─────────────────────────── program ───────────────────────────
+
+    fn program(&self, pair: Pair<'_, Rule>) -> Result<Program> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let cell = self.ident(k.expect(Rule::ident)?);
+        let tasks = k.map(|t| self.task(t)).collect::<Result<_>>()?;
+        let inner_comments = self.inner(span);
+        let comments = self.attach(leading, span);
+        Ok(Program {
+            name,
+            cell,
+            tasks,
+            inner_comments,
+            span,
+            comments,
+        })
+    }
+
+    fn task(&self, pair: Pair<'_, Rule>) -> Result<Task> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let label = self.ident(k.expect(Rule::ident)?);
+        let description = k
+            .optional(Rule::string)
+            .map(|s| self.string(s))
+            .transpose()?;
+        let ops = k.map(|o| self.operation(o)).collect::<Result<_>>()?;
+        let inner_comments = self.inner(span);
+        let comments = self.attach(leading, span);
+        Ok(Task {
+            label,
+            description,
+            ops,
+            inner_comments,
+            span,
+            comments,
+        })
+    }
+
+    fn operation(&self, pair: Pair<'_, Rule>) -> Result<Operation> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let rule = pair.as_rule();
+        let mut k = kids(pair.clone());
+        let part = self.ident(k.expect(Rule::ident)?);
+        let kind = match rule {
+            Rule::pick_op => OpKind::Pick { part },
+            Rule::move_op => {
+                let via = match k.optional(Rule::via) {
+                    Some(v) => kids(v).map(|p| self.point3(p)).collect::<Result<_>>()?,
+                    None => Vec::new(),
+                };
+                let to = self.pose(k.expect(Rule::pose)?)?;
+                let linear = k.optional(Rule::linear).is_some();
+                OpKind::Move {
+                    part,
+                    via,
+                    to,
+                    linear,
+                }
+            }
+            Rule::rotate_op => OpKind::Rotate {
+                part,
+                angle: self.quantity(k.expect(Rule::quantity)?)?,
+                axis: self.axis(k.expect(Rule::axis)?)?,
+            },
+            Rule::place_op => {
+                let supports = kids(k.expect(Rule::ident_list)?)
+                    .map(|p| self.ident(p))
+                    .collect();
+                let at = self.pose(k.expect(Rule::pose)?)?;
+                let along = match k.optional(Rule::along) {
+                    Some(a) => Some(self.axis(kids(a).expect(Rule::axis)?)?),
+                    None => None,
+                };
+                let compliance = k.optional(Rule::compliance).is_some();
+                OpKind::Place {
+                    part,
+                    supports,
+                    at,
+                    along,
+                    compliance,
+                }
+            }
+            _ => return Err(unexpected(&pair, "a task")),
+        };
+        let comments = self.attach(leading, span);
+        Ok(Operation {
+            kind,
+            span,
+            comments,
+        })
+    }
+
+    // ─────────────────────────── CSG ───────────────────────────
+
+    fn csg(&self, pair: Pair<'_, Rule>) -> Result<Csg> {
+        let terms = pair.into_inner().filter(|p| p.as_rule() != Rule::COMMENT);
+        PRATT
+            .map_primary(|p| self.csg_primary(p))
+            .map_infix(|lhs, op, rhs| {
+                let (lhs, rhs) = (lhs?, rhs?);
+                let op = match op.as_rule() {
+                    Rule::union_op => BoolOp::Union,
+                    Rule::difference_op => BoolOp::Difference,
+                    Rule::intersection_op => BoolOp::Intersection,
+                    _ => return Err(unexpected(&op, "an expression")),
+                };
+                Ok(Csg {
+                    span: lhs.span.to(rhs.span),
+                    kind: CsgKind::Boolean {
+                        op,
+                        lhs: Box::new(lhs),
+                        rhs: Box::new(rhs),
+                    },
+                })
+            })
+            .map_postfix(|solid, placement| {
+                let solid = solid?;
+                let span = solid.span.to(self.span(&placement));
+                let transform = self.transform(
+                    kids(placement)
+                        .next()
+                        .ok_or_else(|| SyntaxError::malformed("empty placement", span))?,
+                )?;
+                Ok(Csg {
+                    span,
+                    kind: CsgKind::Transformed {
+                        solid: Box::new(solid),
+                        transform,
+                    },
+                })
+            })
+            .parse(terms)
+    }
+
+    fn csg_primary(&self, pair: Pair<'_, Rule>) -> Result<Csg> {
+        let span = self.span(&pair);
+        match pair.as_rule() {
+            Rule::primitive => Ok(Csg {
+                kind: CsgKind::Primitive(self.primitive(pair)?),
+                span,
+            }),
+            Rule::ident => Ok(Csg {
+                kind: CsgKind::Ref(self.ident(pair)),
+                span,
+            }),
+            Rule::csg => self.csg(pair),
+            _ => Err(unexpected(&pair, "an expression")),
+        }
+    }
+
+    fn primitive(&self, pair: Pair<'_, Rule>) -> Result<Primitive> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        let name = k.expect(Rule::primitive_name)?;
+        let name_span = self.span(&name);
+        let mut args = Vec::new();
+        for arg in k {
+            let arg_span = self.span(&arg);
+            let mut ak = kids(arg);
+            let label = ak.optional(Rule::ident).map(|p| self.ident(p));
+            let value = match ak.next() {
+                Some(v) if v.as_rule() == Rule::polygon => ArgValue::Polygon(self.polygon(v)?),
+                Some(v) if v.as_rule() == Rule::quantity => ArgValue::Quantity(self.quantity(v)?),
+                Some(v) => return Err(unexpected(&v, "an argument")),
+                None => return Err(SyntaxError::malformed("empty argument", arg_span)),
+            };
+            args.push((label, value, arg_span));
+        }
+        let args = PrimitiveArgs {
+            primitive_span: name_span,
+            call_span: span,
+            args,
+        };
+        let kind = match name.as_str() {
+            "box" => args.into_box(),
+            "cylinder" => args.into_cylinder(),
+            "prism" => args.into_prism(),
+            _ => return Err(unexpected(&name, "a primitive")),
+        };
+        let kind = kind.unwrap_or_else(|errors| {
+            self.errors.borrow_mut().extend(errors);
+            PrimitiveKind::Box {
+                size: [Quantity {
+                    value: 0.0,
+                    unit: None,
+                    span,
+                }; 3],
+            }
+        });
+        Ok(Primitive { kind, span })
+    }
+
+    fn polygon(&self, pair: Pair<'_, Rule>) -> Result<Polygon> {
+        let span = self.span(&pair);
+        let points = kids(pair).map(|p| self.point2(p)).collect::<Result<_>>()?;
+        Ok(Polygon { points, span })
+    }
+
+    fn transform(&self, pair: Pair<'_, Rule>) -> Result<Transform> {
+        let span = self.span(&pair);
+        let rule = pair.as_rule();
+        let mut k = kids(pair.clone());
+        let kind = match rule {
+            Rule::translate => TransformKind::Translate(Point3 {
+                coords: [
+                    self.quantity(k.expect(Rule::quantity)?)?,
+                    self.quantity(k.expect(Rule::quantity)?)?,
+                    self.quantity(k.expect(Rule::quantity)?)?,
+                ],
+                span,
+            }),
+            Rule::rotate => TransformKind::Rotate {
+                axis: self.axis(k.expect(Rule::axis)?)?,
+                angle: self.quantity(k.expect(Rule::quantity)?)?,
+            },
+            _ => return Err(unexpected(&pair, "a transform")),
+        };
+        Ok(Transform { kind, span })
+    }
+
+    // ─────────────────────────── values ───────────────────────────
+
+    fn pose(&self, pair: Pair<'_, Rule>) -> Result<Pose> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        let position = self.point3(k.expect(Rule::point3)?)?;
+        let yaw = k
+            .optional(Rule::quantity)
+            .map(|q| self.quantity(q))
+            .transpose()?;
+        Ok(Pose {
+            position,
+            yaw,
+            span,
+        })
+    }
+
+    fn point3(&self, pair: Pair<'_, Rule>) -> Result<Point3> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        Ok(Point3 {
+            coords: [
+                self.quantity(k.expect(Rule::quantity)?)?,
+                self.quantity(k.expect(Rule::quantity)?)?,
+                self.quantity(k.expect(Rule::quantity)?)?,
+            ],
+            span,
+        })
+    }
+
+    fn point2(&self, pair: Pair<'_, Rule>) -> Result<Point2> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        Ok(Point2 {
+            coords: [
+                self.quantity(k.expect(Rule::quantity)?)?,
+                self.quantity(k.expect(Rule::quantity)?)?,
+            ],
+            span,
+        })
+    }
+
+    fn range(&self, pair: Pair<'_, Rule>) -> Result<Range> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        Ok(Range {
+            lo: self.quantity(k.expect(Rule::quantity)?)?,
+            hi: self.quantity(k.expect(Rule::quantity)?)?,
+            span,
+        })
+    }
+
+    fn quantity(&self, pair: Pair<'_, Rule>) -> Result<Quantity> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        let number = k.expect(Rule::number)?;
+        let value = self.number(&number);
+        let unit = k.optional(Rule::unit).map(|u| self.unit(u)).transpose()?;
+        Ok(Quantity { value, unit, span })
+    }
+
+    fn number(&self, pair: &Pair<'_, Rule>) -> f64 {
+        let text = pair.as_str();
+        match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => v,
+            _ => {
+                self.push_error(SyntaxError::NumberOutOfRange {
+                    text: text.to_string(),
+                    span: self.span(pair),
+                });
+                0.0
+            }
+        }
+    }
+
+    fn unit(&self, pair: Pair<'_, Rule>) -> Result<Unit> {
+        let (base, rate) = pair.as_str().split_once('/').unwrap_or((pair.as_str(), ""));
+        let base = match base {
+            "mm" => BaseUnit::Millimetre,
+            "cm" => BaseUnit::Centimetre,
+            "m" => BaseUnit::Metre,
+            "deg" => BaseUnit::Degree,
+            "rad" => BaseUnit::Radian,
+            "s" => BaseUnit::Second,
+            "ms" => BaseUnit::Millisecond,
+            _ => return Err(unexpected(&pair, "a unit")),
+        };
+        let per_second = match rate {
+            "" => 0,
+            "s" => 1,
+            "s2" | "s^2" => 2,
+            "s3" | "s^3" => 3,
+            _ => return Err(unexpected(&pair, "a unit")),
+        };
+        Ok(Unit { base, per_second })
+    }
+
+    fn axis(&self, pair: Pair<'_, Rule>) -> Result<Axis> {
+        let span = self.span(&pair);
+        let text = pair.as_str();
+        let negative = text.starts_with('-');
+        let dim = match text.trim_start_matches(['+', '-']) {
+            "x" => Dim::X,
+            "y" => Dim::Y,
+            "z" => Dim::Z,
+            _ => return Err(unexpected(&pair, "an axis")),
+        };
+        Ok(Axis {
+            dim,
+            negative,
+            span,
+        })
+    }
+
+    fn string(&self, pair: Pair<'_, Rule>) -> Result<StringLit> {
+        let span = self.span(&pair);
+        let body = kids(pair).expect(Rule::string_body)?;
+        let mut value = String::with_capacity(body.as_str().len());
+        let mut chars = body.as_str().chars();
+        while let Some(c) = chars.next() {
+            if c != '\\' {
+                value.push(c);
+                continue;
+            }
+            match chars.next() {
+                Some('n') => value.push('\n'),
+                Some('t') => value.push('\t'),
+                Some(other) => value.push(other),
+                None => return Err(unexpected(&body, "a string")),
+            }
+        }
+        Ok(StringLit { value, span })
+    }
+
+    fn ident(&self, pair: Pair<'_, Rule>) -> Ident {
+        Ident {
+            name: pair.as_str().to_string(),
+            span: self.span(&pair),
+        }
+    }
+}

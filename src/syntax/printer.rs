@@ -1,0 +1,416 @@
+//! The canonical printer: one layout for `asmc fmt` and every emitted program.
+//!
+//! Layout: two-space indentation; one statement per line; a blank line between
+//! top-level items, except between consecutive `part`s or consecutive `solid`s;
+//! a blank line between tasks. Numbers are printed in their shortest exact
+//! form, a unit after a space (`90 deg/s`). Parentheses appear in CSG
+//! expressions only where precedence needs them. `parse(print(ast)) == ast`.
+
+use super::ast::*;
+use std::fmt::Write;
+
+/// Print a file in canonical form.
+pub fn print(file: &File) -> String {
+    let mut p = Printer::default();
+    p.file(file);
+    p.out
+}
+
+/// Print one CSG expression (used by diagnostics and dumps).
+pub fn print_csg(csg: &Csg) -> String {
+    let mut s = String::new();
+    csg_into(&mut s, csg, 0);
+    s
+}
+
+/// Print a number in its shortest form that reads back to the same value.
+pub fn number(value: f64) -> String {
+    if value.fract() == 0.0 && value.abs() < 1e15 {
+        format!("{}", value as i64)
+    } else {
+        format!("{value:?}")
+    }
+}
+
+/// Print a quantity as `value [unit]`.
+pub fn quantity(q: &Quantity) -> String {
+    match q.unit {
+        Some(unit) => format!("{} {unit}", number(q.value)),
+        None => number(q.value),
+    }
+}
+
+#[derive(Default)]
+struct Printer {
+    out: String,
+    indent: usize,
+}
+
+impl Printer {
+    fn line(&mut self, text: &str) {
+        for _ in 0..self.indent {
+            self.out.push_str("  ");
+        }
+        self.out.push_str(text);
+        self.out.push('\n');
+    }
+
+    fn blank(&mut self) {
+        if !self.out.is_empty() && !self.out.ends_with("\n\n") {
+            self.out.push('\n');
+        }
+    }
+
+    fn comments(&mut self, comments: &[Comment]) {
+        for c in comments {
+            self.line(&c.text);
+        }
+    }
+
+    /// A statement: its leading comments, its text, its trailing comments.
+    fn statement(&mut self, comments: &Comments, text: &str) {
+        self.comments(&comments.leading);
+        let mut text = text.to_string();
+        for c in &comments.trailing {
+            text.push(' ');
+            text.push_str(&c.text);
+        }
+        self.line(&text);
+    }
+
+    /// A block statement: `head {`, the body, `}` with trailing comments.
+    fn block(
+        &mut self,
+        comments: &Comments,
+        head: &str,
+        inner_comments: &[Comment],
+        is_empty: bool,
+        body: impl FnOnce(&mut Printer),
+    ) {
+        if is_empty && inner_comments.is_empty() {
+            return self.statement(comments, &format!("{head} {{}}"));
+        }
+        self.comments(&comments.leading);
+        self.line(&format!("{head} {{"));
+        self.indent += 1;
+        body(self);
+        self.comments(inner_comments);
+        self.indent -= 1;
+        self.statement(
+            &Comments {
+                leading: Vec::new(),
+                trailing: comments.trailing.clone(),
+            },
+            "}",
+        );
+    }
+
+    fn file(&mut self, file: &File) {
+        if let Some(units) = &file.units {
+            let names: Vec<String> = units.units.iter().map(|u| u.unit.to_string()).collect();
+            self.statement(&units.comments, &format!("units {}", names.join(" ")));
+        }
+        let mut previous: Option<&Item> = None;
+        for item in &file.items {
+            let tight = matches!(
+                (previous, item),
+                (Some(Item::Part(_)), Item::Part(_)) | (Some(Item::Solid(_)), Item::Solid(_))
+            );
+            if !tight {
+                self.blank();
+            }
+            self.item(item);
+            previous = Some(item);
+        }
+        if !file.trailing_comments.is_empty() {
+            self.blank();
+            self.comments(&file.trailing_comments);
+        }
+    }
+
+    fn item(&mut self, item: &Item) {
+        match item {
+            Item::Solid(s) => self.statement(
+                &s.comments,
+                &format!("solid {} = {}", s.name.name, print_csg(&s.body)),
+            ),
+            Item::Part(p) => self.statement(
+                &p.comments,
+                &format!("part {} = {}", p.name.name, print_csg(&p.body)),
+            ),
+            Item::Workcell(w) => self.block(
+                &w.comments,
+                &format!("workcell {}", w.name.name),
+                &w.inner_comments,
+                w.members.is_empty(),
+                |p| {
+                    for m in &w.members {
+                        p.member(m);
+                    }
+                },
+            ),
+            Item::Program(prog) => self.block(
+                &prog.comments,
+                &format!("program {} on {}", prog.name.name, prog.cell.name),
+                &prog.inner_comments,
+                prog.tasks.is_empty(),
+                |p| {
+                    for (i, task) in prog.tasks.iter().enumerate() {
+                        if i > 0 {
+                            p.blank();
+                        }
+                        p.task(task);
+                    }
+                },
+            ),
+        }
+    }
+
+    fn member(&mut self, m: &Member) {
+        match &m.kind {
+            MemberKind::Table { name, body } => self.statement(
+                &m.comments,
+                &format!("table {} = {}", name.name, print_csg(body)),
+            ),
+            MemberKind::Robot(robot) => {
+                let mut head = format!("robot {} {}", robot.name.name, robot.kind.keyword());
+                if let Some(base) = &robot.base {
+                    write!(head, " at {}", pose(base)).ok();
+                }
+                self.block(
+                    &m.comments,
+                    &head,
+                    &robot.inner_comments,
+                    robot.members.is_empty(),
+                    |p| {
+                        for rm in &robot.members {
+                            p.statement(&rm.comments, &robot_member(&rm.kind));
+                        }
+                    },
+                );
+            }
+            MemberKind::Gripper { name, props } => {
+                let mut text = format!("gripper {}", name.name);
+                for prop in props {
+                    match prop {
+                        GripperProp::Opening(r) => write!(text, " opening {}", range(r)),
+                        GripperProp::Actuation(q) => write!(text, " actuation {}", quantity(q)),
+                    }
+                    .ok();
+                }
+                self.statement(&m.comments, &text);
+            }
+            MemberKind::Stock { part, pose: at } => {
+                self.statement(&m.comments, &format!("stock {} at {}", part.name, pose(at)))
+            }
+            MemberKind::Home { values } => {
+                let values: Vec<String> = values
+                    .iter()
+                    .map(|v| format!("{} {}", v.joint.name, quantity(&v.value)))
+                    .collect();
+                self.statement(&m.comments, &format!("home {}", values.join(", ")));
+            }
+        }
+    }
+
+    fn task(&mut self, task: &Task) {
+        let mut head = task.label.name.clone();
+        if let Some(d) = &task.description {
+            write!(head, " {}", string(&d.value)).ok();
+        }
+        self.block(
+            &task.comments,
+            &head,
+            &task.inner_comments,
+            task.ops.is_empty(),
+            |p| {
+                for op in &task.ops {
+                    p.statement(&op.comments, &operation(&op.kind));
+                }
+            },
+        );
+    }
+}
+
+fn robot_member(kind: &RobotMemberKind) -> String {
+    match kind {
+        RobotMemberKind::Param { name, value } => format!("{} {}", name.name, quantity(value)),
+        RobotMemberKind::Tool(offset) => format!("tool {}", point3(offset)),
+        RobotMemberKind::Joint(j) => {
+            let mut text = format!("joint {} {} {}", j.name.name, j.kind.keyword(), j.axis);
+            if let Some(offset) = &j.offset {
+                write!(text, " at {}", point3(offset)).ok();
+            }
+            for prop in &j.props {
+                match prop {
+                    JointProp::Range(r) => write!(text, " range {}", range(r)),
+                    JointProp::Limit { kind, value, .. } => {
+                        write!(text, " {} {}", kind.keyword(), quantity(value))
+                    }
+                }
+                .ok();
+            }
+            text
+        }
+    }
+}
+
+/// Print one operation (ERATO) on one line.
+pub fn operation(op: &OpKind) -> String {
+    match op {
+        OpKind::Pick { part } => format!("pick {}", part.name),
+        OpKind::Move {
+            part,
+            via,
+            to,
+            linear,
+        } => {
+            let mut text = format!("move {}", part.name);
+            if !via.is_empty() {
+                let points: Vec<String> = via.iter().map(point3).collect();
+                write!(text, " via {}", points.join(", ")).ok();
+            }
+            write!(text, " to {}", pose(to)).ok();
+            if *linear {
+                text.push_str(" linear");
+            }
+            text
+        }
+        OpKind::Rotate { part, angle, axis } => {
+            format!("rotate {} by {} about {axis}", part.name, quantity(angle))
+        }
+        OpKind::Place {
+            part,
+            supports,
+            at,
+            along,
+            compliance,
+        } => {
+            let names: Vec<&str> = supports.iter().map(|s| s.name.as_str()).collect();
+            let mut text = format!(
+                "place {} on {} at {}",
+                part.name,
+                names.join(", "),
+                pose(at)
+            );
+            if let Some(axis) = along {
+                write!(text, " along {axis}").ok();
+            }
+            if *compliance {
+                text.push_str(" with compliance");
+            }
+            text
+        }
+    }
+}
+
+fn csg_into(out: &mut String, csg: &Csg, context: u8) {
+    match &csg.kind {
+        CsgKind::Primitive(p) => out.push_str(&primitive(p)),
+        CsgKind::Ref(name) => out.push_str(&name.name),
+        CsgKind::Boolean { op, lhs, rhs } => {
+            let prec = op.precedence();
+            let parens = prec < context;
+            if parens {
+                out.push('(');
+            }
+            csg_into(out, lhs, prec);
+            write!(out, " {} ", op.symbol()).ok();
+            csg_into(out, rhs, prec + 1);
+            if parens {
+                out.push(')');
+            }
+        }
+        CsgKind::Transformed { solid, transform } => {
+            csg_into(out, solid, u8::MAX);
+            write!(out, " @ {}", transform_text(transform)).ok();
+        }
+    }
+}
+
+fn primitive(p: &Primitive) -> String {
+    match &p.kind {
+        PrimitiveKind::Box { size } => format!(
+            "box({}, {}, {})",
+            quantity(&size[0]),
+            quantity(&size[1]),
+            quantity(&size[2])
+        ),
+        PrimitiveKind::Cylinder { radius, height } => {
+            format!("cylinder(r: {}, h: {})", quantity(radius), quantity(height))
+        }
+        PrimitiveKind::Prism { polygon, height } => {
+            let points: Vec<String> = polygon.points.iter().map(point2).collect();
+            format!("prism([{}], h: {})", points.join(", "), quantity(height))
+        }
+    }
+}
+
+fn transform_text(t: &Transform) -> String {
+    match &t.kind {
+        TransformKind::Translate(p) => format!(
+            "translate({}, {}, {})",
+            quantity(&p.coords[0]),
+            quantity(&p.coords[1]),
+            quantity(&p.coords[2])
+        ),
+        TransformKind::Rotate { axis, angle } => format!("rotate({axis}: {})", quantity(angle)),
+    }
+}
+
+pub fn point3(p: &Point3) -> String {
+    format!(
+        "({}, {}, {})",
+        quantity(&p.coords[0]),
+        quantity(&p.coords[1]),
+        quantity(&p.coords[2])
+    )
+}
+
+fn point2(p: &Point2) -> String {
+    format!("({}, {})", quantity(&p.coords[0]), quantity(&p.coords[1]))
+}
+
+pub fn pose(p: &Pose) -> String {
+    match &p.yaw {
+        Some(yaw) => format!("{} yaw {}", point3(&p.position), quantity(yaw)),
+        None => point3(&p.position),
+    }
+}
+
+fn range(r: &Range) -> String {
+    format!("{}..{}", quantity(&r.lo), quantity(&r.hi))
+}
+
+fn string(value: &str) -> String {
+    let mut s = String::with_capacity(value.len() + 2);
+    s.push('"');
+    for c in value.chars() {
+        match c {
+            '"' => s.push_str("\\\""),
+            '\\' => s.push_str("\\\\"),
+            '\n' => s.push_str("\\n"),
+            '\t' => s.push_str("\\t"),
+            c => s.push(c),
+        }
+    }
+    s.push('"');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_print_shortest_and_exact() {
+        assert_eq!(number(40.0), "40");
+        assert_eq!(number(-170.0), "-170");
+        assert_eq!(number(0.1), "0.1");
+        assert_eq!(number(2.5e-7), "2.5e-7");
+        assert_eq!(number(1e300), "1e300");
+        for v in [0.1, 1.0 / 3.0, 123456.789, 1e15, 9.999e14, -0.0] {
+            assert_eq!(number(v).parse::<f64>().unwrap(), v);
+        }
+    }
+}
