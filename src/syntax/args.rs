@@ -126,6 +126,9 @@ impl PrimitiveArgs {
     ) -> Result<[ArgValue; N], Vec<SyntaxError>> {
         let mut slots: Vec<Option<(ArgValue, Span)>> = (0..N).map(|_| None).collect();
         let mut errors = Vec::new();
+        // A misspelt name or a value of the wrong kind is the likely cause of
+        // a missing argument: report it, not the absence as well.
+        let mut explained = false;
         let mut next_positional = 0;
         for (label, value, span) in self.args {
             let index = match &label {
@@ -143,6 +146,7 @@ impl PrimitiveArgs {
                             span: label.span,
                             help,
                         });
+                        explained = true;
                         continue;
                     }
                 },
@@ -171,6 +175,7 @@ impl PrimitiveArgs {
                     span,
                     help: format!("the {} goes here; {}", param.what, usage(primitive)),
                 });
+                explained = true;
                 continue;
             }
             if let Some((_, first)) = &slots[index] {
@@ -184,7 +189,7 @@ impl PrimitiveArgs {
             slots[index] = Some((value, span));
         }
         for (slot, param) in slots.iter().zip(params) {
-            if slot.is_none() {
+            if slot.is_none() && !explained {
                 errors.push(SyntaxError::MissingArgument {
                     primitive,
                     what: param.what,

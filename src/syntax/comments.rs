@@ -57,12 +57,12 @@ impl CommentQueue {
         self.comments[start..self.next].to_vec()
     }
 
-    /// The comments inside a statement ending at `end`, and the comment that
-    /// follows it on the same line.
+    /// The comments inside a statement ending at `end`, and the comments that
+    /// follow it on the same line.
     pub fn trailing(&mut self, end: u32) -> Vec<Comment> {
         let mut taken = self.before(end);
         let line = self.line_of(end.saturating_sub(1));
-        if let Some(c) = self.comments.get(self.next)
+        while let Some(c) = self.comments.get(self.next)
             && self.line_of(c.span.start) == line
         {
             taken.push(c.clone());

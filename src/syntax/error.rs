@@ -2,6 +2,7 @@
 
 use super::parser::Rule;
 use super::span::Span;
+use crate::suggest;
 use miette::Diagnostic;
 use thiserror::Error;
 
@@ -116,10 +117,15 @@ impl SyntaxError {
             }
         }
         if let Some(attempts) = err.parse_attempts() {
-            // `ParsingToken` is not exported; literal tokens are its `Sensitive` variant.
+            // `ParsingToken` is not exported; literal tokens are its `Sensitive`
+            // variant. Only punctuation is worth naming: keywords and units come
+            // from their rules, and whitespace or number internals are noise.
             for token in attempts.expected_tokens() {
-                if format!("{token:?}").starts_with("Sensitive") {
-                    push(format!("`{token}`"));
+                let text = token.to_string();
+                if format!("{token:?}").starts_with("Sensitive")
+                    && PUNCTUATION.contains(&text.as_str())
+                {
+                    push(format!("`{text}`"));
                 }
             }
         }
@@ -134,7 +140,7 @@ impl SyntaxError {
         } else {
             format!("expected {}", join_or(&expected))
         };
-        let help = hint(&found, &expected);
+        let help = hint(source, offset, &found, &expected);
         SyntaxError::Parse {
             message,
             span,
@@ -168,8 +174,14 @@ fn found_phrase(found: &str) -> String {
     }
 }
 
-fn hint(found: &str, expected: &[String]) -> Option<String> {
+const PUNCTUATION: &[&str] = &["{", "}", "(", ")", "[", "]", ",", ":", "=", "..", "@"];
+
+const UNITS: &str =
+    "the units are `mm`, `cm`, `m`, `deg`, `rad`, `s` and `ms`, and rates such as `mm/s`, `deg/s2`";
+
+fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option<String> {
     let wants = |s: &str| expected.iter().any(|e| e == s);
+    let is_word = found.starts_with(|c: char| c.is_alphabetic() || c == '_');
     if found.is_empty() && wants("`}`") {
         return Some("a block opened with `{` is not closed; add the missing `}`".into());
     }
@@ -178,8 +190,47 @@ fn hint(found: &str, expected: &[String]) -> Option<String> {
             "`{found}` is a keyword and cannot be used as a name"
         ));
     }
-    if wants("a unit such as `mm` or `deg`") || wants("a number") {
-        return Some("numbers are written like `40`, `-2.5` or `1e3`, optionally followed by a unit: `40 mm`, `90 deg`, `300 mm/s`".into());
+    if source[offset..].starts_with("/*") {
+        return Some("this block comment is never closed; end it with `*/`".into());
+    }
+    if found == "\"" {
+        return Some(
+            "the closing `\"` is missing; a description ends on the line it starts".into(),
+        );
+    }
+    if found == ";" {
+        return Some("remove the `;`: statements need no terminator".into());
+    }
+    if found == "(" && wants("an operator (`+`, `-` or `&`)") {
+        let before = source[..offset].trim_end();
+        let word: String = before
+            .chars()
+            .rev()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect::<Vec<_>>()
+            .into_iter()
+            .rev()
+            .collect();
+        if !word.is_empty() {
+            let primitive = suggest::closest(&word, ["box", "cylinder", "prism"]);
+            return Some(match primitive {
+                Some(p) => format!("`{word}` is not a primitive; did you mean `{p}`?"),
+                None => format!(
+                    "`{word}` is not a primitive; the primitives are `box`, `cylinder` and `prism`"
+                ),
+            });
+        }
+    }
+    if is_word {
+        let keywords = expected
+            .iter()
+            .filter_map(|e| e.strip_prefix('`').and_then(|e| e.strip_suffix('`')));
+        if let Some(k) = suggest::closest(found, keywords) {
+            return Some(format!("did you mean `{k}`?"));
+        }
+        if wants("a unit such as `mm` or `deg`") {
+            return Some(format!("`{found}` is not a unit; {UNITS}"));
+        }
     }
     None
 }

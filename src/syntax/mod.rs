@@ -2,7 +2,7 @@
 //!
 //! The grammar is `grammar/asm.pest`. [`parse`] builds a [`ast::File`] with a
 //! span on every node or returns every syntax diagnostic (`asmc::E00xx`);
-//! [`print`] gives the canonical text, and `parse(print(f)) == f`.
+//! [`print()`] gives the canonical text, and `parse(print(f)) == f`.
 
 mod args;
 pub mod ast;

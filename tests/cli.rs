@@ -1,0 +1,154 @@
+//! The command line: exit codes, standard input, `fmt --check/--write`, JSON.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn asmc(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("NO_COLOR", "1")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("asmc starts");
+    let mut pipe = child.stdin.take().expect("stdin is piped");
+    pipe.write_all(stdin.unwrap_or("").as_bytes())
+        .expect("stdin is written");
+    drop(pipe);
+    child.wait_with_output().expect("asmc finishes")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    dir
+}
+
+#[test]
+fn check_passes_on_every_example() {
+    for name in ["sample4", "random8", "best7", "worst7", "pendulum"] {
+        let path = format!("examples/{name}.asm");
+        let out = asmc(&["check", &path], None);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{path}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            String::from_utf8_lossy(&out.stderr),
+            format!("{path}: ok\n")
+        );
+    }
+}
+
+#[test]
+fn check_reads_standard_input() {
+    let out = asmc(&["check", "-"], Some("part P1 = box(1 mm, 2 mm, 3 mm)\n"));
+    assert_eq!(out.status.code(), Some(0));
+    let out = asmc(&["check", "-"], Some("part P1 = box(1 mm, 2 mm)\n"));
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("asmc::E0003"), "{stderr}");
+    assert!(stderr.contains("<stdin>:1:11"), "{stderr}");
+}
+
+#[test]
+fn check_reports_unreadable_inputs() {
+    let out = asmc(&["check", "examples/no-such-file.asm"], None);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("asmc::E0008"), "{stderr}");
+    assert!(stderr.contains("no such file"), "{stderr}");
+    let out = asmc(&["check", "examples"], None);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("it is a directory"));
+}
+
+#[test]
+fn check_json_gives_code_span_line_column_and_help() {
+    let source = "units mm deg\npart P1 = box(40, 40)\n";
+    let out = asmc(&["check", "--format", "json", "-"], Some(source));
+    assert_eq!(out.status.code(), Some(1));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let list = json.as_array().expect("an array");
+    assert_eq!(list.len(), 1);
+    let d = &list[0];
+    assert_eq!(d["code"], "asmc::E0003");
+    assert_eq!(d["severity"], "error");
+    assert_eq!(d["file"], "<stdin>");
+    assert_eq!(d["line"], 2);
+    assert_eq!(d["column"], 11);
+    assert_eq!(d["span"], serde_json::json!([23, 34]));
+    assert!(d["help"].as_str().expect("help").contains("box(x, y, z)"));
+    let clean = asmc(&["check", "--format", "json", "examples/sample4.asm"], None);
+    assert_eq!(clean.status.code(), Some(0));
+    assert_eq!(String::from_utf8_lossy(&clean.stdout).trim(), "[]");
+}
+
+#[test]
+fn fmt_prints_checks_and_writes() {
+    let dir = scratch("fmt");
+    let file = dir.join("cell.asm");
+    std::fs::write(&file, "part  A=box(1,2,3)\n").expect("write");
+    let path = file.to_str().expect("utf-8 path");
+
+    let out = asmc(&["fmt", path], None);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        "part A = box(1, 2, 3)\n"
+    );
+
+    let out = asmc(&["fmt", "--check", path], None);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not in canonical form"));
+
+    let out = asmc(&["fmt", "--write", path], None);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        std::fs::read_to_string(&file).expect("read"),
+        "part A = box(1, 2, 3)\n"
+    );
+    let leftovers = std::fs::read_dir(&dir).expect("list").count();
+    assert_eq!(leftovers, 1, "no temporary file is left behind");
+
+    let out = asmc(&["fmt", "--check", path], None);
+    assert_eq!(out.status.code(), Some(0));
+}
+
+#[test]
+fn fmt_leaves_a_file_with_errors_untouched() {
+    let dir = scratch("fmt-error");
+    let file = dir.join("bad.asm");
+    let text = "part  A=box(1,2)\n";
+    std::fs::write(&file, text).expect("write");
+    let out = asmc(&["fmt", "--write", file.to_str().expect("utf-8")], None);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(&file).expect("read"), text);
+}
+
+#[test]
+fn examples_are_in_canonical_form() {
+    for name in ["sample4", "random8", "best7", "worst7", "pendulum"] {
+        let out = asmc(&["fmt", "--check", &format!("examples/{name}.asm")], None);
+        assert_eq!(out.status.code(), Some(0), "{name}");
+    }
+}
+
+#[test]
+fn version_and_help() {
+    let out = asmc(&["--version"], None);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).trim(),
+        format!("asmc {}", env!("CARGO_PKG_VERSION"))
+    );
+    let out = asmc(&["--help"], None);
+    let help = String::from_utf8_lossy(&out.stdout);
+    assert!(help.contains("check") && help.contains("fmt"), "{help}");
+}

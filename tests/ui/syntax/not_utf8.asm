@@ -1,0 +1,2 @@
+// asmc check
+ÿþ part P1 = box(1, 2, 3)
