@@ -185,7 +185,7 @@ fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option
     if found.is_empty() && wants("`}`") {
         return Some("a block opened with `{` is not closed; add the missing `}`".into());
     }
-    if KEYWORDS.contains(&found) && wants("a name") {
+    if super::parser::is_keyword(found) && wants("a name") {
         return Some(format!(
             "`{found}` is a keyword and cannot be used as a name"
         ));
@@ -234,50 +234,6 @@ fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option
     }
     None
 }
-
-const KEYWORDS: &[&str] = &[
-    "about",
-    "actuation",
-    "along",
-    "amax",
-    "at",
-    "box",
-    "by",
-    "compliance",
-    "cylinder",
-    "cylindrical",
-    "gripper",
-    "home",
-    "jmax",
-    "joint",
-    "linear",
-    "move",
-    "on",
-    "opening",
-    "part",
-    "pick",
-    "place",
-    "prism",
-    "prismatic",
-    "program",
-    "range",
-    "revolute",
-    "robot",
-    "rotate",
-    "serial",
-    "solid",
-    "stock",
-    "table",
-    "to",
-    "tool",
-    "translate",
-    "units",
-    "via",
-    "vmax",
-    "with",
-    "workcell",
-    "yaw",
-];
 
 fn join_or(items: &[String]) -> String {
     match items {

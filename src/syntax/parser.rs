@@ -119,54 +119,24 @@ impl<'i> Children<'i> {
     }
 }
 
+/// Comments, the end of input, and keywords (`kw_*` rules) carry no meaning
+/// in the tree: the rule around a keyword says everything.
 fn is_trivia(rule: Rule) -> bool {
-    use Rule::*;
-    matches!(
-        rule,
-        COMMENT
-            | EOI
-            | kw_about
-            | kw_actuation
-            | kw_along
-            | kw_amax
-            | kw_at
-            | kw_box
-            | kw_by
-            | kw_compliance
-            | kw_cylinder
-            | kw_cylindrical
-            | kw_gripper
-            | kw_home
-            | kw_jmax
-            | kw_joint
-            | kw_linear
-            | kw_move
-            | kw_on
-            | kw_opening
-            | kw_part
-            | kw_pick
-            | kw_place
-            | kw_prism
-            | kw_prismatic
-            | kw_program
-            | kw_range
-            | kw_revolute
-            | kw_robot
-            | kw_rotate
-            | kw_serial
-            | kw_solid
-            | kw_stock
-            | kw_table
-            | kw_to
-            | kw_tool
-            | kw_translate
-            | kw_units
-            | kw_via
-            | kw_vmax
-            | kw_with
-            | kw_workcell
-            | kw_yaw
-    )
+    static TRIVIA: LazyLock<Vec<bool>> = LazyLock::new(|| {
+        let rules = || Rule::all_rules().iter().copied().chain([Rule::EOI]);
+        let mut trivia = vec![false; rules().map(|r| r as usize + 1).max().unwrap_or(0)];
+        for rule in rules() {
+            trivia[rule as usize] =
+                matches!(rule, Rule::COMMENT | Rule::EOI) || format!("{rule:?}").starts_with("kw_");
+        }
+        trivia
+    });
+    TRIVIA[rule as usize]
+}
+
+/// Whether `word` is a reserved keyword, by the grammar's own `keyword` rule.
+pub(crate) fn is_keyword(word: &str) -> bool {
+    AsmParser::parse(Rule::keyword, word).is_ok_and(|pairs| pairs.as_str() == word)
 }
 
 fn unexpected(pair: &Pair<'_, Rule>, context: &str) -> SyntaxError {

@@ -25,10 +25,13 @@ pub fn print_csg(csg: &Csg) -> String {
 
 /// Print a number in its shortest form that reads back to the same value.
 pub fn number(value: f64) -> String {
-    if value.fract() == 0.0 && value.abs() < 1e15 {
+    let magnitude = value.abs();
+    if value.fract() == 0.0 && magnitude < 1e15 {
         format!("{}", value as i64)
+    } else if magnitude >= 1e15 || magnitude < 1e-4 {
+        format!("{value:e}")
     } else {
-        format!("{value:?}")
+        format!("{value}")
     }
 }
 
@@ -409,6 +412,9 @@ mod tests {
         assert_eq!(number(0.1), "0.1");
         assert_eq!(number(2.5e-7), "2.5e-7");
         assert_eq!(number(1e300), "1e300");
+        assert_eq!(number(1e15), "1e15");
+        assert_eq!(number(-1.5e16), "-1.5e16");
+        assert_eq!(number(0.00012), "0.00012");
         for v in [0.1, 1.0 / 3.0, 123456.789, 1e15, 9.999e14, -0.0] {
             assert_eq!(number(v).parse::<f64>().unwrap(), v);
         }

@@ -1,0 +1,468 @@
+//! Semantic diagnostics: names, units, values, the workcell and the task rules
+//! (`asmc::E01xx`; warnings `asmc::W01xx`).
+
+use crate::syntax::Span;
+use miette::Diagnostic;
+use thiserror::Error;
+
+#[derive(Clone, Debug, Diagnostic, Error, PartialEq)]
+pub enum SemaError {
+    // ───────────────────────────── names ─────────────────────────────
+    #[error("no {kind} named `{name}`")]
+    #[diagnostic(code(asmc::E0101))]
+    Undefined {
+        kind: &'static str,
+        name: String,
+        #[label("not defined")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the {kind} `{name}` is defined twice")]
+    #[diagnostic(code(asmc::E0102), help("give each {kind} its own name"))]
+    Duplicate {
+        kind: &'static str,
+        name: String,
+        #[label("defined again here")]
+        span: Span,
+        #[label("first defined here")]
+        first: Span,
+    },
+
+    #[error("`{name}` is a {found}, not a {expected}")]
+    #[diagnostic(code(asmc::E0103))]
+    WrongKind {
+        name: String,
+        found: &'static str,
+        expected: &'static str,
+        #[label("a {found}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the solid `{name}` is defined in terms of itself")]
+    #[diagnostic(
+        code(asmc::E0104),
+        help("a solid cannot contain itself; the cycle is {cycle}")
+    )]
+    RecursiveSolid {
+        name: String,
+        cycle: String,
+        #[label("used inside its own definition")]
+        span: Span,
+    },
+
+    // ───────────────────────────── units ─────────────────────────────
+    #[error("expected {expected}, found {found}")]
+    #[diagnostic(code(asmc::E0110))]
+    WrongDimension {
+        expected: String,
+        found: String,
+        #[label("this is {found}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("this number has no unit, and the file declares none for {what}")]
+    #[diagnostic(code(asmc::E0111))]
+    MissingUnit {
+        what: String,
+        #[label("which unit?")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`units` declares two units of {what}")]
+    #[diagnostic(
+        code(asmc::E0112),
+        help("declare one unit of length, one of angle and at most one of time, e.g. `units mm deg`")
+    )]
+    ConflictingUnits {
+        what: &'static str,
+        #[label("second unit of {what}")]
+        span: Span,
+        #[label("first")]
+        first: Span,
+    },
+
+    #[error("`{unit}` cannot be a default unit")]
+    #[diagnostic(
+        code(asmc::E0113),
+        help("`units` takes base units (`mm`, `cm`, `m`, `deg`, `rad`, `s`, `ms`); rates follow from them")
+    )]
+    RateAsDefault {
+        unit: String,
+        #[label("a rate")]
+        span: Span,
+    },
+
+    // ───────────────────────────── values ────────────────────────────
+    #[error("{what} must be {bound}, but is {value}")]
+    #[diagnostic(code(asmc::E0120))]
+    OutOfRange {
+        what: String,
+        bound: &'static str,
+        value: String,
+        #[label("{bound}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the range {lo}..{hi} is empty: its low end is not below its high end")]
+    #[diagnostic(code(asmc::E0121), help("write the low end first: `lo..hi` with lo < hi"))]
+    EmptyRange {
+        lo: String,
+        hi: String,
+        #[label("lo ≥ hi")]
+        span: Span,
+    },
+
+    #[error("the polygon of a prism {problem}")]
+    #[diagnostic(code(asmc::E0122))]
+    BadPolygon {
+        problem: String,
+        #[label("{problem}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    // ──────────────────────────── workcell ───────────────────────────
+    #[error("the workcell `{cell}` has no {what}")]
+    #[diagnostic(code(asmc::E0130))]
+    MissingMember {
+        cell: String,
+        what: &'static str,
+        #[label("needs a {what}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the workcell has a second {what}")]
+    #[diagnostic(
+        code(asmc::E0131),
+        help("a workcell has one table, one robot and one gripper")
+    )]
+    SecondMember {
+        what: &'static str,
+        #[label("second {what}")]
+        span: Span,
+        #[label("first")]
+        first: Span,
+    },
+
+    #[error("the file has no {what}")]
+    #[diagnostic(code(asmc::E0132))]
+    MissingItem {
+        what: &'static str,
+        #[label("expected a `{what}` in this file")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the file has a second {what}")]
+    #[diagnostic(
+        code(asmc::E0133),
+        help("a file holds one workcell and one program; put other programs in their own files")
+    )]
+    SecondItem {
+        what: &'static str,
+        #[label("second {what}")]
+        span: Span,
+        #[label("first")]
+        first: Span,
+    },
+
+    // ───────────────────────────── robot ─────────────────────────────
+    #[error("the joint `{joint}` has no {what}")]
+    #[diagnostic(code(asmc::E0140))]
+    MissingLimit {
+        joint: String,
+        what: &'static str,
+        #[label("needs `{keyword}`")]
+        span: Span,
+        keyword: &'static str,
+        #[help]
+        help: String,
+    },
+
+    #[error("the joint `{joint}` gives `{keyword}` twice")]
+    #[diagnostic(code(asmc::E0141), help("give each property once"))]
+    RepeatedLimit {
+        joint: String,
+        keyword: &'static str,
+        #[label("again here")]
+        span: Span,
+        #[label("first here")]
+        first: Span,
+    },
+
+    #[error("a cylindrical robot {problem}")]
+    #[diagnostic(code(asmc::E0142))]
+    BadCylindrical {
+        problem: String,
+        #[label("{label}")]
+        span: Span,
+        label: String,
+        #[help]
+        help: String,
+    },
+
+    #[error("a {kind} robot has no dimension `{name}`")]
+    #[diagnostic(code(asmc::E0143))]
+    UnknownRobotParam {
+        kind: &'static str,
+        name: String,
+        #[label("unknown dimension")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`home` gives no value for the joint `{joint}`")]
+    #[diagnostic(
+        code(asmc::E0144),
+        help("`home` lists every joint once, e.g. `home theta1 0, a2 300, d3 0`")
+    )]
+    HomeIncomplete {
+        joint: String,
+        #[label("missing `{joint}`")]
+        span: Span,
+    },
+
+    #[error("the {what} of joint `{joint}`, {value}, is outside its range {range}")]
+    #[diagnostic(code(asmc::E0145), help("choose a value within the joint's range"))]
+    OutsideJointRange {
+        what: &'static str,
+        joint: String,
+        value: String,
+        range: String,
+        #[label("outside {range}")]
+        span: Span,
+    },
+
+    #[error("the robot `{robot}` has no joint that can rotate about {axis}")]
+    #[diagnostic(code(asmc::E0146))]
+    CannotRotate {
+        robot: String,
+        axis: String,
+        #[label("needs a revolute joint about {axis}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    // ───────────────────────────── tasks ─────────────────────────────
+    #[error("`{part}` is picked again")]
+    #[diagnostic(code(asmc::E0150))]
+    PickedTwice {
+        part: String,
+        #[label("picked again here")]
+        span: Span,
+        #[label("{earlier}")]
+        first: Span,
+        earlier: &'static str,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` is picked while the gripper holds `{held}`")]
+    #[diagnostic(
+        code(asmc::E0151),
+        help("place `{held}` first: the gripper holds one part at a time")
+    )]
+    PickWhileHolding {
+        part: String,
+        held: String,
+        #[label("the gripper is not empty")]
+        span: Span,
+        #[label("`{held}` picked here")]
+        held_at: Span,
+    },
+
+    #[error("`{part}` is {verb} but the gripper does not hold it")]
+    #[diagnostic(code(asmc::E0152))]
+    NotHeld {
+        part: String,
+        verb: &'static str,
+        #[label("not held")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` is placed again")]
+    #[diagnostic(code(asmc::E0153), help("each part is placed once, by one task"))]
+    PlacedTwice {
+        part: String,
+        #[label("placed again here")]
+        span: Span,
+        #[label("first placed here")]
+        first: Span,
+    },
+
+    #[error("`{part}` is placed on `{support}`, which is not placed yet")]
+    #[diagnostic(code(asmc::E0154))]
+    SupportNotPlaced {
+        part: String,
+        support: String,
+        #[label("`{support}` is not in the assembly yet")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` is placed on itself")]
+    #[diagnostic(code(asmc::E0155), help("name the parts or the table it rests on"))]
+    PlacedOnItself {
+        part: String,
+        #[label("a part cannot rest on itself")]
+        span: Span,
+    },
+
+    #[error("`{part}` is never placed")]
+    #[diagnostic(code(asmc::E0156))]
+    NeverPlaced {
+        part: String,
+        #[label("declared here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the task `{task}` ends with `{part}` still in the gripper")]
+    #[diagnostic(
+        code(asmc::E0157),
+        help("a task picks one part and places it: end the task with `place {part} on …`")
+    )]
+    TaskEndsHolding {
+        task: String,
+        part: String,
+        #[label("ends here holding `{part}`")]
+        span: Span,
+        #[label("picked here")]
+        picked: Span,
+    },
+
+    #[error("`{part}` has no stock pose")]
+    #[diagnostic(code(asmc::E0158))]
+    NoStock {
+        part: String,
+        #[label("picked here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the task `{task}` has no operations")]
+    #[diagnostic(
+        code(asmc::E0159),
+        help("a task picks a part and places it, e.g. `pick P1` then `place P1 on Table at (x, y, z)`")
+    )]
+    EmptyTask {
+        task: String,
+        #[label("empty task")]
+        span: Span,
+    },
+
+    #[error("the task `{task}` places more than one part")]
+    #[diagnostic(
+        code(asmc::E0160),
+        help("one task places one part (the thesis' linear plan); move this `place` into a task of its own")
+    )]
+    TaskPlacesTwo {
+        task: String,
+        #[label("second part placed in the task")]
+        span: Span,
+        #[label("first")]
+        first: Span,
+    },
+
+    #[error("the task `{task}` places no part")]
+    #[diagnostic(
+        code(asmc::E0161),
+        help("each task ends by placing the part it picked: add `place … on … at …`")
+    )]
+    TaskPlacesNothing {
+        task: String,
+        #[label("no `place` in this task")]
+        span: Span,
+    },
+
+    #[error("`{part}` is placed at yaw {placed} but is held at yaw {held}")]
+    #[diagnostic(code(asmc::E0162))]
+    YawMismatch {
+        part: String,
+        placed: String,
+        held: String,
+        #[label("yaw {placed}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` is placed tilted: it was turned {angle} about {axis}")]
+    #[diagnostic(
+        code(asmc::E0163),
+        help("parts are inserted upright; turn it back about {axis} before placing it")
+    )]
+    PlacedTilted {
+        part: String,
+        angle: String,
+        axis: String,
+        #[label("not upright")]
+        span: Span,
+    },
+
+    #[error("`{part}` has a second stock pose")]
+    #[diagnostic(code(asmc::E0164), help("a part waits at one stock pose"))]
+    SecondStock {
+        part: String,
+        #[label("second stock pose")]
+        span: Span,
+        #[label("first")]
+        first: Span,
+    },
+
+    #[error("`{support}` is named twice as a support")]
+    #[diagnostic(code(asmc::E0165), help("name each support once"))]
+    RepeatedSupport {
+        support: String,
+        #[label("again here")]
+        span: Span,
+    },
+
+    // ──────────────────────────── warnings ───────────────────────────
+    #[error("the solid `{name}` is never used")]
+    #[diagnostic(
+        code(asmc::W0170),
+        severity(Warning),
+        help("use it in a part, or remove it")
+    )]
+    UnusedSolid {
+        name: String,
+        #[label("declared here")]
+        span: Span,
+    },
+
+    #[error("`{part}` is {verb} after it was placed")]
+    #[diagnostic(
+        code(asmc::E0166),
+        help("a placed part is part of the assembly; it cannot be picked or moved again")
+    )]
+    AfterPlaced {
+        part: String,
+        verb: &'static str,
+        #[label("{verb} here")]
+        span: Span,
+        #[label("placed here")]
+        placed: Span,
+    },
+}

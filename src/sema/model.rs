@@ -1,0 +1,234 @@
+//! The checked model: what every later phase consumes.
+//!
+//! All values are in SI units (metres, radians, seconds) and all names are
+//! resolved. Parts are numbered in the taught order: `PartId(0)` is the part
+//! the first task places (the thesis' P1), and the table is not a part.
+
+use crate::syntax::Span;
+
+/// A part's index in the taught order: `PartId(0)` is the thesis' P1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PartId(pub usize);
+
+/// A checked program with its workcell and parts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// Parts in the taught order (the order the program places them).
+    pub parts: Vec<Part>,
+    pub table: Table,
+    pub robot: Robot,
+    pub gripper: Gripper,
+    pub program: Program,
+}
+
+impl Model {
+    pub fn part(&self, id: PartId) -> &Part {
+        &self.parts[id.0]
+    }
+
+    /// The part of that name, if any.
+    pub fn part_named(&self, name: &str) -> Option<PartId> {
+        self.parts.iter().position(|p| p.name == name).map(PartId)
+    }
+}
+
+/// A part to assemble.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Part {
+    pub name: String,
+    /// The shape in the part's own frame, named solids expanded.
+    pub solid: Solid,
+    /// Where the part waits to be picked.
+    pub stock: Pose,
+    pub span: Span,
+}
+
+/// A CSG solid with every length in metres and every angle in radians.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Solid {
+    /// `[0, x] × [0, y] × [0, z]`.
+    Box { size: [f64; 3] },
+    /// A disc of radius `radius` about the z axis, `z ∈ [0, height]`.
+    Cylinder { radius: f64, height: f64 },
+    /// The polygon (counter-clockwise) extruded over `z ∈ [0, height]`.
+    Prism { polygon: Vec<[f64; 2]>, height: f64 },
+    Boolean {
+        op: crate::syntax::ast::BoolOp,
+        lhs: Box<Solid>,
+        rhs: Box<Solid>,
+    },
+    Translate {
+        solid: Box<Solid>,
+        offset: [f64; 3],
+    },
+    Rotate {
+        solid: Box<Solid>,
+        axis: Axis,
+        angle: f64,
+    },
+}
+
+/// A coordinate axis with a sense.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Axis {
+    pub dim: crate::syntax::ast::Dim,
+    pub negative: bool,
+}
+
+impl Axis {
+    pub const NEG_Z: Axis = Axis {
+        dim: crate::syntax::ast::Dim::Z,
+        negative: true,
+    };
+
+    /// The unit vector along the axis.
+    pub fn vector(self) -> [f64; 3] {
+        let mut v = [0.0; 3];
+        v[self.dim.index()] = if self.negative { -1.0 } else { 1.0 };
+        v
+    }
+}
+
+impl std::fmt::Display for Axis {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.negative {
+            f.write_str("-")?;
+        }
+        f.write_str(self.dim.name())
+    }
+}
+
+/// A position (metres) and a turn about z (radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    pub position: [f64; 3],
+    pub yaw: f64,
+}
+
+/// The stable workstation P0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    pub name: String,
+    /// In world coordinates.
+    pub solid: Solid,
+    pub span: Span,
+}
+
+/// The robot arm.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    pub name: String,
+    pub kind: RobotKind,
+    /// Where the robot's base frame sits in the world.
+    pub base: Pose,
+    /// Joints from the base outwards.
+    pub joints: Vec<Joint>,
+    /// The grasp point in the flange frame, metres.
+    pub tool: [f64; 3],
+    /// The joint values the program starts and ends at, one per joint.
+    pub home: Vec<f64>,
+    pub span: Span,
+}
+
+/// The kinematic family of a robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RobotKind {
+    /// The thesis robot: T = Trans(0,0,d1) Rot(z,θ1) Trans(a2,0,0) Trans(0,0,−d3),
+    /// joints θ1, a2, d3 and an optional wrist roll about z.
+    Cylindrical { d1: f64 },
+    /// A chain: each joint's fixed offset, then its motion.
+    Serial,
+}
+
+/// A joint and its limits (SI: rad or m, per second).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    pub name: String,
+    pub kind: JointKind,
+    pub axis: Axis,
+    /// The fixed translation before the joint, metres.
+    pub offset: [f64; 3],
+    pub range: (f64, f64),
+    pub vmax: f64,
+    pub amax: f64,
+    pub jmax: Option<f64>,
+    pub span: Span,
+}
+
+pub use crate::syntax::ast::JointKind;
+
+impl Joint {
+    /// The SI unit of the joint's position, for headers and messages.
+    pub fn unit(&self) -> &'static str {
+        match self.kind {
+            JointKind::Revolute => "rad",
+            JointKind::Prismatic => "m",
+        }
+    }
+}
+
+/// The end effector.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gripper {
+    pub name: String,
+    /// Jaw travel, metres.
+    pub opening: (f64, f64),
+    /// Time to close or open, seconds.
+    pub actuation: f64,
+    pub span: Span,
+}
+
+/// The taught program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    pub name: String,
+    pub cell: String,
+    /// One task per part, in the taught order: `tasks[i]` places `PartId(i)`.
+    pub tasks: Vec<Task>,
+    pub span: Span,
+}
+
+/// An assembly task (AT): the operations that pick and place one part.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Task {
+    pub label: String,
+    pub description: Option<String>,
+    /// The part this task places.
+    pub part: PartId,
+    pub ops: Vec<Op>,
+    pub span: Span,
+}
+
+/// An elementary robot task operation (ERATO).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Op {
+    pub kind: OpKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum OpKind {
+    Pick,
+    Move {
+        via: Vec<[f64; 3]>,
+        to: Pose,
+        linear: bool,
+    },
+    Rotate {
+        angle: f64,
+        axis: Axis,
+    },
+    Place {
+        supports: Vec<Support>,
+        at: Pose,
+        along: Axis,
+        compliance: bool,
+    },
+}
+
+/// What a placed part rests on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Support {
+    Table,
+    Part(PartId),
+}
