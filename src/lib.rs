@@ -8,16 +8,21 @@
 
 pub mod diagnostics;
 pub mod io;
+pub mod sema;
 pub mod suggest;
 pub mod syntax;
 
 use diagnostics::{BoxedDiagnostic, SourceFile};
 
-/// Check a source file; returns every diagnostic found (empty when clean).
-pub fn check(file: &SourceFile) -> Vec<BoxedDiagnostic> {
+/// Check a source file: every diagnostic found (none when clean), and the
+/// checked model when the file has a program and no errors.
+pub fn check(file: &SourceFile) -> (Option<sema::Model>, Vec<BoxedDiagnostic>) {
     match syntax::parse(&file.text) {
-        Ok(_) => Vec::new(),
-        Err(errors) => diagnostics::boxed(errors),
+        Ok(ast) => {
+            let analysis = sema::analyse(&ast);
+            (analysis.model, diagnostics::boxed(analysis.diagnostics))
+        }
+        Err(errors) => (None, diagnostics::boxed(errors)),
     }
 }
 

@@ -102,10 +102,20 @@ fn check(path: &str, format: Format) -> ExitCode {
         Ok(file) => file,
         Err(code) => return code,
     };
-    let diags = asmc::check(&file);
+    let (model, diags) = asmc::check(&file);
     let code = report(&file, &diags, format);
     if format == Format::Human && !diagnostics::has_errors(&diags) {
-        eprintln!("{}: ok", file.name);
+        match model {
+            Some(m) => eprintln!(
+                "{}: ok ({} parts, {} tasks, robot {} with {} joints)",
+                file.name,
+                m.parts.len(),
+                m.program.tasks.len(),
+                m.robot.name,
+                m.robot.joints.len()
+            ),
+            None => eprintln!("{}: ok (no program)", file.name),
+        }
     }
     code
 }

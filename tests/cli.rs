@@ -30,7 +30,13 @@ fn scratch(name: &str) -> PathBuf {
 
 #[test]
 fn check_passes_on_every_example() {
-    for name in ["sample4", "random8", "best7", "worst7", "pendulum"] {
+    for (name, parts, joints) in [
+        ("sample4", 4, 3),
+        ("random8", 8, 3),
+        ("best7", 7, 3),
+        ("worst7", 7, 3),
+        ("pendulum", 9, 4),
+    ] {
         let path = format!("examples/{name}.asm");
         let out = asmc(&["check", &path], None);
         assert_eq!(
@@ -41,7 +47,7 @@ fn check_passes_on_every_example() {
         );
         assert_eq!(
             String::from_utf8_lossy(&out.stderr),
-            format!("{path}: ok\n")
+            format!("{path}: ok ({parts} parts, {parts} tasks, robot Arm with {joints} joints)\n")
         );
     }
 }
@@ -50,6 +56,10 @@ fn check_passes_on_every_example() {
 fn check_reads_standard_input() {
     let out = asmc(&["check", "-"], Some("part P1 = box(1 mm, 2 mm, 3 mm)\n"));
     assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "<stdin>: ok (no program)\n"
+    );
     let out = asmc(&["check", "-"], Some("part P1 = box(1 mm, 2 mm)\n"));
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -88,6 +98,18 @@ fn check_json_gives_code_span_line_column_and_help() {
     let clean = asmc(&["check", "--format", "json", "examples/sample4.asm"], None);
     assert_eq!(clean.status.code(), Some(0));
     assert_eq!(String::from_utf8_lossy(&clean.stdout).trim(), "[]");
+}
+
+#[test]
+fn check_json_marks_warnings_and_exits_zero_on_warnings_alone() {
+    let source = "units mm\nsolid Spare = box(1, 1, 1)\npart P1 = box(1, 1, 1)\n";
+    let out = asmc(&["check", "--format", "json", "-"], Some(source));
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(json[0]["code"], "asmc::W0170");
+    assert_eq!(json[0]["severity"], "warning");
+    assert_eq!(json[0]["line"], 2);
+    assert_eq!(json[0]["column"], 7);
 }
 
 #[test]

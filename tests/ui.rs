@@ -92,3 +92,8 @@ fn check_phase(phase: &str) {
 fn syntax() {
     check_phase("syntax");
 }
+
+#[test]
+fn sema() {
+    check_phase("sema");
+}

@@ -20,7 +20,7 @@ pub enum SemaError {
     },
 
     #[error("the {kind} `{name}` is defined twice")]
-    #[diagnostic(code(asmc::E0102), help("give each {kind} its own name"))]
+    #[diagnostic(code(asmc::E0102), help("rename one of the two"))]
     Duplicate {
         kind: &'static str,
         name: String,
@@ -79,7 +79,9 @@ pub enum SemaError {
     #[error("`units` declares two units of {what}")]
     #[diagnostic(
         code(asmc::E0112),
-        help("declare one unit of length, one of angle and at most one of time, e.g. `units mm deg`")
+        help(
+            "declare one unit of length, one of angle and at most one of time, e.g. `units mm deg`"
+        )
     )]
     ConflictingUnits {
         what: &'static str,
@@ -92,7 +94,9 @@ pub enum SemaError {
     #[error("`{unit}` cannot be a default unit")]
     #[diagnostic(
         code(asmc::E0113),
-        help("`units` takes base units (`mm`, `cm`, `m`, `deg`, `rad`, `s`, `ms`); rates follow from them")
+        help(
+            "`units` takes base units (`mm`, `cm`, `m`, `deg`, `rad`, `s`, `ms`); rates follow from them"
+        )
     )]
     RateAsDefault {
         unit: String,
@@ -114,7 +118,10 @@ pub enum SemaError {
     },
 
     #[error("the range {lo}..{hi} is empty: its low end is not below its high end")]
-    #[diagnostic(code(asmc::E0121), help("write the low end first: `lo..hi` with lo < hi"))]
+    #[diagnostic(
+        code(asmc::E0121),
+        help("write the low end first: `lo..hi` with lo < hi")
+    )]
     EmptyRange {
         lo: String,
         hi: String,
@@ -181,22 +188,22 @@ pub enum SemaError {
     },
 
     // ───────────────────────────── robot ─────────────────────────────
-    #[error("the joint `{joint}` has no {what}")]
+    #[error("{owner} has no {what}")]
     #[diagnostic(code(asmc::E0140))]
-    MissingLimit {
-        joint: String,
+    MissingProperty {
+        owner: String,
         what: &'static str,
-        #[label("needs `{keyword}`")]
+        #[label("needs {wanted}")]
         span: Span,
-        keyword: &'static str,
+        wanted: String,
         #[help]
         help: String,
     },
 
-    #[error("the joint `{joint}` gives `{keyword}` twice")]
+    #[error("{owner} gives `{keyword}` twice")]
     #[diagnostic(code(asmc::E0141), help("give each property once"))]
-    RepeatedLimit {
-        joint: String,
+    RepeatedProperty {
+        owner: String,
         keyword: &'static str,
         #[label("again here")]
         span: Span,
@@ -364,7 +371,9 @@ pub enum SemaError {
     #[error("the task `{task}` has no operations")]
     #[diagnostic(
         code(asmc::E0159),
-        help("a task picks a part and places it, e.g. `pick P1` then `place P1 on Table at (x, y, z)`")
+        help(
+            "a task picks a part and places it, e.g. `pick P1` then `place P1 on Table at (x, y, z)`"
+        )
     )]
     EmptyTask {
         task: String,
@@ -375,7 +384,9 @@ pub enum SemaError {
     #[error("the task `{task}` places more than one part")]
     #[diagnostic(
         code(asmc::E0160),
-        help("one task places one part (the thesis' linear plan); move this `place` into a task of its own")
+        help(
+            "one task places one part (the thesis' linear plan); move this `place` into a task of its own"
+        )
     )]
     TaskPlacesTwo {
         task: String,

@@ -47,11 +47,19 @@ pub struct Part {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Solid {
     /// `[0, x] × [0, y] × [0, z]`.
-    Box { size: [f64; 3] },
+    Box {
+        size: [f64; 3],
+    },
     /// A disc of radius `radius` about the z axis, `z ∈ [0, height]`.
-    Cylinder { radius: f64, height: f64 },
+    Cylinder {
+        radius: f64,
+        height: f64,
+    },
     /// The polygon (counter-clockwise) extruded over `z ∈ [0, height]`.
-    Prism { polygon: Vec<[f64; 2]>, height: f64 },
+    Prism {
+        polygon: Vec<[f64; 2]>,
+        height: f64,
+    },
     Boolean {
         op: crate::syntax::ast::BoolOp,
         lhs: Box<Solid>,

@@ -1,0 +1,217 @@
+//! Phase 2: the syntax tree → a checked [`Model`], with every problem found.
+//!
+//! Names are resolved, units converted to SI, values and the workcell checked,
+//! and the program's task rules followed op by op (what the gripper holds,
+//! what each part rests on). All problems are reported at once, each with a
+//! stable code (`asmc::E01xx`, warnings `asmc::W01xx`).
+
+pub mod error;
+pub mod model;
+mod program;
+mod solids;
+mod units;
+mod workcell;
+
+pub use error::SemaError;
+pub use model::Model;
+
+use crate::suggest;
+use crate::syntax::Span;
+use crate::syntax::ast::{File, Item, PartDecl, Program, SolidDecl, Workcell};
+use model::Part;
+use std::collections::HashMap;
+
+/// What checking a file gives: the model, when the file has a program and no
+/// errors, and every diagnostic (errors and warnings).
+pub struct Analysis {
+    pub model: Option<Model>,
+    pub diagnostics: Vec<SemaError>,
+}
+
+impl Analysis {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(|d| !d.is_warning())
+    }
+}
+
+impl SemaError {
+    pub fn is_warning(&self) -> bool {
+        matches!(self, SemaError::UnusedSolid { .. })
+    }
+}
+
+/// Check a parsed file.
+pub fn analyse(file: &File) -> Analysis {
+    let mut errors = Vec::new();
+    let units = units::Units::from_decl(file.units.as_ref(), &mut errors);
+
+    // Items, and the names they declare (parts and solids share one namespace).
+    let mut solids: HashMap<&str, &SolidDecl> = HashMap::new();
+    let mut parts: Vec<&PartDecl> = Vec::new();
+    let mut declared: HashMap<&str, Span> = HashMap::new();
+    let mut workcell: Option<&Workcell> = None;
+    let mut program: Option<&Program> = None;
+    for item in &file.items {
+        let name = match item {
+            Item::Solid(s) => &s.name,
+            Item::Part(p) => &p.name,
+            Item::Workcell(w) => {
+                match workcell {
+                    Some(first) => errors.push(SemaError::SecondItem {
+                        what: "workcell",
+                        span: w.name.span,
+                        first: first.name.span,
+                    }),
+                    None => workcell = Some(w),
+                }
+                continue;
+            }
+            Item::Program(p) => {
+                match program {
+                    Some(first) => errors.push(SemaError::SecondItem {
+                        what: "program",
+                        span: p.name.span,
+                        first: first.name.span,
+                    }),
+                    None => program = Some(p),
+                }
+                continue;
+            }
+        };
+        if let Some(&first) = declared.get(name.name.as_str()) {
+            errors.push(SemaError::Duplicate {
+                kind: if matches!(item, Item::Part(_)) {
+                    "part"
+                } else {
+                    "solid"
+                },
+                name: name.name.clone(),
+                span: name.span,
+                first,
+            });
+            continue;
+        }
+        declared.insert(&name.name, name.span);
+        match item {
+            Item::Solid(s) => {
+                solids.insert(&s.name.name, s);
+            }
+            Item::Part(p) => parts.push(p),
+            _ => {}
+        }
+    }
+
+    let part_names = program::PartNames {
+        index: parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.name.name.as_str(), i))
+            .collect(),
+        names: parts.iter().map(|p| p.name.name.as_str()).collect(),
+        spans: parts.iter().map(|p| p.name.span).collect(),
+    };
+    let mut resolver = solids::Solids::new(solids.clone(), part_names.names.clone(), &units);
+    let shapes: Vec<_> = parts
+        .iter()
+        .map(|p| resolver.resolve(&p.body, &mut errors))
+        .collect();
+
+    let cell =
+        workcell.map(|w| workcell::check(w, &units, &mut resolver, &part_names.names, &mut errors));
+
+    let mut sorted: Vec<&SolidDecl> = solids.values().copied().collect();
+    sorted.sort_by_key(|s| s.span.start);
+    for decl in sorted {
+        resolver.check_decl(decl, &mut errors);
+        if !resolver.is_used(&decl.name.name) {
+            errors.push(SemaError::UnusedSolid {
+                name: decl.name.name.clone(),
+                span: decl.name.span,
+            });
+        }
+    }
+
+    let checked = program.map(|prog| {
+        check_cell_name(prog, cell.as_ref(), &mut errors);
+        let cx = program::Context {
+            units: &units,
+            parts: &part_names,
+            table: cell
+                .as_ref()
+                .and_then(|c| c.table.as_ref())
+                .map(|t| t.name.as_str()),
+            stocks: cell.as_ref().map(|c| &c.stocks),
+            robot: cell.as_ref().and_then(|c| c.robot.as_ref()),
+        };
+        program::check(prog, &cx, &mut errors)
+    });
+    if program.is_some() && workcell.is_none() {
+        let span = program.map_or(Span::SYNTHETIC, |p| p.cell.span);
+        errors.push(SemaError::MissingItem {
+            what: "workcell",
+            span,
+            help: "a program runs in a workcell: declare `workcell Cell { table … robot … gripper … }`".into(),
+        });
+    }
+
+    let failed = errors.iter().any(|e| !e.is_warning());
+    let model = match (failed, cell, checked, program) {
+        (false, Some(cell), Some(checked), Some(prog)) => (|| {
+            let mut ordered = Vec::new();
+            for &i in &checked.order {
+                ordered.push(Part {
+                    name: part_names.names[i].to_string(),
+                    solid: shapes[i].clone()?,
+                    stock: *cell.stocks.get(part_names.names[i])?,
+                    span: parts[i].span,
+                });
+            }
+            Some(Model {
+                parts: ordered,
+                table: cell.table?,
+                robot: cell.robot?,
+                gripper: cell.gripper?,
+                program: model::Program {
+                    name: prog.name.name.clone(),
+                    cell: prog.cell.name.clone(),
+                    tasks: checked.tasks,
+                    span: prog.span,
+                },
+            })
+        })(),
+        _ => None,
+    };
+    errors.sort_by_key(first_offset);
+    Analysis {
+        model,
+        diagnostics: errors,
+    }
+}
+
+fn check_cell_name(
+    program: &Program,
+    cell: Option<&workcell::Cell<'_>>,
+    errors: &mut Vec<SemaError>,
+) {
+    let Some(cell) = cell else { return };
+    if program.cell.name != cell.name {
+        let help = match suggest::closest(&program.cell.name, [cell.name]) {
+            Some(s) => format!("did you mean `{s}`?"),
+            None => format!("the workcell of this file is `{}`", cell.name),
+        };
+        errors.push(SemaError::Undefined {
+            kind: "workcell",
+            name: program.cell.name.clone(),
+            span: program.cell.span,
+            help,
+        });
+    }
+}
+
+/// Diagnostics are shown in source order.
+fn first_offset(e: &SemaError) -> u32 {
+    use miette::Diagnostic;
+    e.labels()
+        .and_then(|mut l| l.next())
+        .map_or(u32::MAX, |l| l.offset() as u32)
+}

@@ -1,0 +1,478 @@
+//! The task rules: what the gripper holds, op by op, and what is placed on what.
+
+use super::error::SemaError;
+use super::model::{Axis, Op, OpKind, PartId, Pose, Robot, RobotKind, Support, Task};
+use super::units::{Kind, Units};
+use super::workcell::{point, pose};
+use crate::suggest;
+use crate::syntax::Span;
+use crate::syntax::ast::{self, Dim, JointKind};
+use crate::syntax::printer;
+use std::collections::HashMap;
+use std::f64::consts::{PI, TAU};
+
+/// The declared parts, by name: their index in the file and their span.
+pub struct PartNames<'a> {
+    pub index: HashMap<&'a str, usize>,
+    pub names: Vec<&'a str>,
+    pub spans: Vec<Span>,
+}
+
+/// What the program checks need to know of the workcell.
+pub struct Context<'a> {
+    pub units: &'a Units,
+    pub parts: &'a PartNames<'a>,
+    pub table: Option<&'a str>,
+    /// `None` when the file has no workcell (reported already).
+    pub stocks: Option<&'a HashMap<&'a str, Pose>>,
+    pub robot: Option<&'a Robot>,
+}
+
+/// The checked tasks, and the parts (by declaration index) in the taught order.
+pub struct Checked {
+    pub order: Vec<usize>,
+    pub tasks: Vec<Task>,
+}
+
+#[derive(Clone, Copy)]
+enum State {
+    Waiting,
+    Held { picked: Span },
+    Placed { placed: Span },
+}
+
+/// The part in the gripper and how it has been turned since it was picked.
+struct Held {
+    part: usize,
+    picked: Span,
+    yaw: f64,
+    tilt: [f64; 2],
+}
+
+pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaError>) -> Checked {
+    let n = cx.parts.names.len();
+    let mut state = vec![State::Waiting; n];
+    let mut order = Vec::new();
+    let mut tasks = Vec::new();
+    let mut labels: HashMap<&str, Span> = HashMap::new();
+    let mut no_stock_reported = vec![false; n];
+    // Parts an error was reported for: "never placed" would only repeat it.
+    let mut troubled = vec![false; n];
+    for task in &program.tasks {
+        if let Some(&first) = labels.get(task.label.name.as_str()) {
+            errors.push(SemaError::Duplicate {
+                kind: "task",
+                name: task.label.name.clone(),
+                span: task.label.span,
+                first,
+            });
+        }
+        labels.insert(&task.label.name, task.label.span);
+        if task.ops.is_empty() {
+            errors.push(SemaError::EmptyTask {
+                task: task.label.name.clone(),
+                span: task.span,
+            });
+            continue;
+        }
+        let task_errors = errors.len();
+        // After a name that does not resolve, what the gripper holds is a guess:
+        // gripper-state errors in the rest of the task would be cascades.
+        let mut poisoned = false;
+        let mut held: Option<Held> = None;
+        // The taught index of the part this task places.
+        let mut placed_here: Option<(PartId, Span)> = None;
+        let mut ops = Vec::new();
+        for op in &task.ops {
+            let Some(part) = resolve_part(op.kind.part(), cx, errors) else {
+                poisoned = true;
+                continue;
+            };
+            let op_errors = errors.len();
+            let name = cx.parts.names[part];
+            let holding = held.as_ref().filter(|h| h.part == part);
+            let kind = match &op.kind {
+                ast::OpKind::Pick { .. } => {
+                    match (state[part], &held) {
+                        (State::Placed { placed }, _) => errors.push(SemaError::AfterPlaced {
+                            part: name.to_string(),
+                            verb: "picked",
+                            span: op.span,
+                            placed,
+                        }),
+                        (State::Held { picked }, _) => errors.push(SemaError::PickedTwice {
+                            part: name.to_string(),
+                            span: op.span,
+                            first: picked,
+                            earlier: "already picked here",
+                            help: "the part is in the gripper already; remove this `pick`".into(),
+                        }),
+                        (State::Waiting, Some(other)) => errors.push(SemaError::PickWhileHolding {
+                            part: name.to_string(),
+                            held: cx.parts.names[other.part].to_string(),
+                            span: op.span,
+                            held_at: other.picked,
+                        }),
+                        (State::Waiting, None) => {
+                            let stock = cx.stocks.and_then(|stocks| stocks.get(name));
+                            if cx.stocks.is_some() && stock.is_none() && !no_stock_reported[part] {
+                                no_stock_reported[part] = true;
+                                errors.push(SemaError::NoStock {
+                                    part: name.to_string(),
+                                    span: op.span,
+                                    help: format!(
+                                        "say where it waits, in the workcell: `stock {name} at (x, y, z)`"
+                                    ),
+                                });
+                            }
+                            state[part] = State::Held { picked: op.span };
+                            held = Some(Held {
+                                part,
+                                picked: op.span,
+                                yaw: stock.map_or(0.0, |s| s.yaw),
+                                tilt: [0.0; 2],
+                            });
+                        }
+                    }
+                    OpKind::Pick
+                }
+                ast::OpKind::Move {
+                    via, to, linear, ..
+                } => {
+                    if holding.is_none() && !poisoned {
+                        not_held(name, "moved", op.span, state[part], &held, cx, errors);
+                    }
+                    OpKind::Move {
+                        via: via.iter().map(|p| point(cx.units, p, errors)).collect(),
+                        to: pose(cx.units, to, errors),
+                        linear: *linear,
+                    }
+                }
+                ast::OpKind::Rotate { angle, axis, .. } => {
+                    let angle_si = cx.units.si(angle, Kind::ANGLE, errors);
+                    let axis = Axis {
+                        dim: axis.dim,
+                        negative: axis.negative,
+                    };
+                    if let Some(robot) = cx.robot
+                        && !can_rotate(robot, axis.dim)
+                    {
+                        errors.push(cannot_rotate(robot, axis, op.span));
+                    }
+                    match held.as_mut().filter(|h| h.part == part) {
+                        Some(h) => {
+                            let signed = if axis.negative { -angle_si } else { angle_si };
+                            match axis.dim {
+                                Dim::Z => h.yaw += signed,
+                                Dim::X => h.tilt[0] += signed,
+                                Dim::Y => h.tilt[1] += signed,
+                            }
+                        }
+                        None if poisoned => {}
+                        None => not_held(name, "rotated", op.span, state[part], &held, cx, errors),
+                    }
+                    OpKind::Rotate {
+                        angle: angle_si,
+                        axis,
+                    }
+                }
+                ast::OpKind::Place {
+                    supports,
+                    at,
+                    along,
+                    compliance,
+                    ..
+                } => {
+                    let at_si = pose(cx.units, at, errors);
+                    let supports = check_supports(part, supports, &state, cx, errors);
+                    match (state[part], held.as_ref().filter(|h| h.part == part)) {
+                        (State::Placed { placed }, _) => errors.push(SemaError::PlacedTwice {
+                            part: name.to_string(),
+                            span: op.span,
+                            first: placed,
+                        }),
+                        (_, None) if poisoned => {}
+                        (_, None) => {
+                            not_held(name, "placed", op.span, state[part], &held, cx, errors)
+                        }
+                        (_, Some(h)) => {
+                            check_orientation(name, h, at, at_si.yaw, errors);
+                            if let Some((_, first)) = placed_here {
+                                errors.push(SemaError::TaskPlacesTwo {
+                                    task: task.label.name.clone(),
+                                    span: op.span,
+                                    first,
+                                });
+                            } else {
+                                placed_here = Some((PartId(order.len()), op.span));
+                            }
+                            state[part] = State::Placed { placed: op.span };
+                            order.push(part);
+                            held = None;
+                        }
+                    }
+                    OpKind::Place {
+                        supports,
+                        at: at_si,
+                        along: along.map_or(Axis::NEG_Z, |a| Axis {
+                            dim: a.dim,
+                            negative: a.negative,
+                        }),
+                        compliance: *compliance,
+                    }
+                }
+            };
+            if errors.len() > op_errors || poisoned {
+                troubled[part] = true;
+            }
+            ops.push(Op {
+                kind,
+                span: op.span,
+            });
+        }
+        if let Some(h) = held.filter(|_| !poisoned) {
+            errors.push(SemaError::TaskEndsHolding {
+                task: task.label.name.clone(),
+                part: cx.parts.names[h.part].to_string(),
+                span: task.span,
+                picked: h.picked,
+            });
+            // Reported once: later tasks start with an empty gripper.
+            state[h.part] = State::Waiting;
+            troubled[h.part] = true;
+        }
+        match placed_here {
+            Some((part, _)) => tasks.push(Task {
+                label: task.label.name.clone(),
+                description: task.description.as_ref().map(|d| d.value.clone()),
+                part,
+                ops,
+                span: task.span,
+            }),
+            None if errors.len() > task_errors || poisoned => {}
+            None => errors.push(SemaError::TaskPlacesNothing {
+                task: task.label.name.clone(),
+                span: task.span,
+            }),
+        }
+    }
+    for (part, s) in state.iter().enumerate() {
+        if !matches!(s, State::Placed { .. }) && !troubled[part] {
+            errors.push(SemaError::NeverPlaced {
+                part: cx.parts.names[part].to_string(),
+                span: cx.parts.spans[part],
+                help: format!(
+                    "add a task that picks and places it: `T {{ pick {0} place {0} on … at (x, y, z) }}`, or remove the part",
+                    cx.parts.names[part]
+                ),
+            });
+        }
+    }
+    Checked { order, tasks }
+}
+
+fn resolve_part(
+    ident: &ast::Ident,
+    cx: &Context<'_>,
+    errors: &mut Vec<SemaError>,
+) -> Option<usize> {
+    if let Some(&i) = cx.parts.index.get(ident.name.as_str()) {
+        return Some(i);
+    }
+    if cx.table == Some(ident.name.as_str()) {
+        errors.push(SemaError::WrongKind {
+            name: ident.name.clone(),
+            found: "table",
+            expected: "part",
+            span: ident.span,
+            help: "the table is the fixed workstation; the robot picks and places parts".into(),
+        });
+        return None;
+    }
+    let help = match suggest::closest(&ident.name, cx.parts.names.iter().copied()) {
+        Some(s) => format!("did you mean `{s}`?"),
+        None => format!("declare it: `part {} = box(…)`", ident.name),
+    };
+    errors.push(SemaError::Undefined {
+        kind: "part",
+        name: ident.name.clone(),
+        span: ident.span,
+        help,
+    });
+    None
+}
+
+fn not_held(
+    name: &str,
+    verb: &'static str,
+    span: Span,
+    state: State,
+    held: &Option<Held>,
+    cx: &Context<'_>,
+    errors: &mut Vec<SemaError>,
+) {
+    if let State::Placed { placed } = state {
+        errors.push(SemaError::AfterPlaced {
+            part: name.to_string(),
+            verb,
+            span,
+            placed,
+        });
+        return;
+    }
+    let help = match held {
+        Some(other) => format!(
+            "the gripper holds `{}`; place it, then `pick {name}`",
+            cx.parts.names[other.part]
+        ),
+        None => format!("pick it first: `pick {name}`"),
+    };
+    errors.push(SemaError::NotHeld {
+        part: name.to_string(),
+        verb,
+        span,
+        help,
+    });
+}
+
+fn check_supports(
+    part: usize,
+    supports: &[ast::Ident],
+    state: &[State],
+    cx: &Context<'_>,
+    errors: &mut Vec<SemaError>,
+) -> Vec<Support> {
+    let mut out: Vec<Support> = Vec::new();
+    for s in supports {
+        let support = if cx.table == Some(s.name.as_str()) {
+            Support::Table
+        } else if let Some(&i) = cx.parts.index.get(s.name.as_str()) {
+            if i == part {
+                errors.push(SemaError::PlacedOnItself {
+                    part: s.name.clone(),
+                    span: s.span,
+                });
+                continue;
+            }
+            if !matches!(state[i], State::Placed { .. }) {
+                errors.push(SemaError::SupportNotPlaced {
+                    part: cx.parts.names[part].to_string(),
+                    support: s.name.clone(),
+                    span: s.span,
+                    help: format!(
+                        "place `{}` in an earlier task, or name what `{}` really rests on",
+                        s.name, cx.parts.names[part]
+                    ),
+                });
+            }
+            Support::Part(PartId(i))
+        } else if cx.table.is_none() {
+            // No table (or no workcell), reported already: the name is likely it.
+            continue;
+        } else {
+            let candidates = cx.parts.names.iter().copied().chain(cx.table);
+            let help = match suggest::closest(&s.name, candidates) {
+                Some(c) => format!("did you mean `{c}`?"),
+                None => "a part rests on the table or on parts already placed".to_string(),
+            };
+            errors.push(SemaError::Undefined {
+                kind: "part or table",
+                name: s.name.clone(),
+                span: s.span,
+                help,
+            });
+            continue;
+        };
+        if out.contains(&support) {
+            errors.push(SemaError::RepeatedSupport {
+                support: s.name.clone(),
+                span: s.span,
+            });
+            continue;
+        }
+        out.push(support);
+    }
+    out
+}
+
+/// The pose's yaw must be how the part is held; it must not be tilted.
+fn check_orientation(
+    name: &str,
+    held: &Held,
+    at: &ast::Pose,
+    yaw: f64,
+    errors: &mut Vec<SemaError>,
+) {
+    for (i, axis) in ["x", "y"].iter().enumerate() {
+        if !is_whole_turn(held.tilt[i]) {
+            errors.push(SemaError::PlacedTilted {
+                part: name.to_string(),
+                angle: degrees(held.tilt[i]),
+                axis: axis.to_string(),
+                span: at.span,
+            });
+        }
+    }
+    let difference = wrap(yaw - held.yaw);
+    if !is_whole_turn(difference) {
+        errors.push(SemaError::YawMismatch {
+            part: name.to_string(),
+            placed: degrees(yaw),
+            held: degrees(held.yaw),
+            span: at.yaw.map_or(at.span, |y| y.span),
+            help: format!(
+                "turn it first with `rotate {name} by {} about z`, or place it `yaw {}`",
+                degrees(difference),
+                degrees(held.yaw)
+            ),
+        });
+    }
+}
+
+/// An angle in (−π, π].
+fn wrap(angle: f64) -> f64 {
+    let a = angle.rem_euclid(TAU);
+    if a > PI { a - TAU } else { a }
+}
+
+fn is_whole_turn(angle: f64) -> bool {
+    wrap(angle).abs() < 1e-9
+}
+
+fn degrees(angle: f64) -> String {
+    let d = (angle.to_degrees() * 1e6).round() / 1e6;
+    format!("{} deg", printer::number(d))
+}
+
+/// Whether the robot has a joint that turns the held part about `dim`.
+fn can_rotate(robot: &Robot, dim: Dim) -> bool {
+    match robot.kind {
+        // θ1 turns the whole arm; only the wrist roll turns the part in the gripper.
+        RobotKind::Cylindrical { .. } => dim == Dim::Z && robot.joints.len() == 4,
+        RobotKind::Serial => robot
+            .joints
+            .iter()
+            .any(|j| j.kind == JointKind::Revolute && j.axis.dim == dim),
+    }
+}
+
+fn cannot_rotate(robot: &Robot, axis: Axis, span: Span) -> SemaError {
+    let help = match (robot.kind, axis.dim) {
+        (RobotKind::Cylindrical { .. }, Dim::Z) => {
+            "add a wrist roll as the fourth joint: `joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2`".to_string()
+        }
+        (RobotKind::Cylindrical { .. }, _) => {
+            "a cylindrical robot can only turn a part about z, with a wrist roll".to_string()
+        }
+        (RobotKind::Serial, dim) => format!(
+            "add a revolute joint about {} to the robot, or turn the part in its stock pose instead",
+            dim.name()
+        ),
+    };
+    SemaError::CannotRotate {
+        robot: robot.name.clone(),
+        axis: axis.dim.name().to_string(),
+        span,
+        help,
+    }
+}

@@ -1,0 +1,327 @@
+//! CSG expressions → [`Solid`] trees in SI units, named solids expanded.
+
+use super::error::SemaError;
+use super::model::{Axis, Solid};
+use super::units::{Kind, Units};
+use crate::suggest;
+use crate::syntax::Span;
+use crate::syntax::ast::{Csg, CsgKind, Point2, PrimitiveKind, Quantity, SolidDecl, TransformKind};
+use crate::syntax::printer;
+use std::collections::{HashMap, HashSet};
+
+/// Resolves CSG expressions against the file's named solids.
+pub struct Solids<'a> {
+    decls: HashMap<&'a str, &'a SolidDecl>,
+    /// Parts' names, to say "a part, not a solid" instead of "undefined".
+    part_names: Vec<&'a str>,
+    state: HashMap<&'a str, State>,
+    used: HashSet<&'a str>,
+    units: &'a Units,
+}
+
+#[derive(Clone)]
+enum State {
+    InProgress,
+    Done(Option<Solid>),
+}
+
+impl<'a> Solids<'a> {
+    pub fn new(
+        decls: HashMap<&'a str, &'a SolidDecl>,
+        part_names: Vec<&'a str>,
+        units: &'a Units,
+    ) -> Solids<'a> {
+        Solids {
+            decls,
+            part_names,
+            state: HashMap::new(),
+            used: HashSet::new(),
+            units,
+        }
+    }
+
+    /// Whether some expression refers to the named solid.
+    pub fn is_used(&self, name: &str) -> bool {
+        self.used.contains(name)
+    }
+
+    /// Check a `solid` declaration, used or not.
+    pub fn check_decl(&mut self, decl: &'a SolidDecl, errors: &mut Vec<SemaError>) {
+        let name = decl.name.name.as_str();
+        if self.state.contains_key(name) {
+            return;
+        }
+        self.state.insert(name, State::InProgress);
+        let solid = self.resolve_in(&decl.body, &mut vec![name], errors);
+        self.state.insert(name, State::Done(solid));
+    }
+
+    /// Resolve an expression; `None` when it has errors (already reported).
+    pub fn resolve(&mut self, csg: &'a Csg, errors: &mut Vec<SemaError>) -> Option<Solid> {
+        self.resolve_in(csg, &mut Vec::new(), errors)
+    }
+
+    fn resolve_in(
+        &mut self,
+        csg: &'a Csg,
+        stack: &mut Vec<&'a str>,
+        errors: &mut Vec<SemaError>,
+    ) -> Option<Solid> {
+        match &csg.kind {
+            CsgKind::Primitive(p) => self.primitive(&p.kind, errors),
+            CsgKind::Ref(name) => self.reference(&name.name, name.span, stack, errors),
+            CsgKind::Boolean { op, lhs, rhs } => {
+                let lhs = self.resolve_in(lhs, stack, errors);
+                let rhs = self.resolve_in(rhs, stack, errors);
+                Some(Solid::Boolean {
+                    op: *op,
+                    lhs: Box::new(lhs?),
+                    rhs: Box::new(rhs?),
+                })
+            }
+            CsgKind::Transformed { solid, transform } => {
+                let solid = self.resolve_in(solid, stack, errors);
+                let transformed = match &transform.kind {
+                    TransformKind::Translate(p) => Solid::Translate {
+                        solid: Box::new(solid?),
+                        offset: p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors)),
+                    },
+                    TransformKind::Rotate { axis, angle } => Solid::Rotate {
+                        angle: self.units.si(angle, Kind::ANGLE, errors),
+                        solid: Box::new(solid?),
+                        axis: Axis {
+                            dim: axis.dim,
+                            negative: axis.negative,
+                        },
+                    },
+                };
+                Some(transformed)
+            }
+        }
+    }
+
+    fn reference(
+        &mut self,
+        name: &'a str,
+        span: Span,
+        stack: &mut Vec<&'a str>,
+        errors: &mut Vec<SemaError>,
+    ) -> Option<Solid> {
+        let Some(decl) = self.decls.get(name).copied() else {
+            if self.part_names.contains(&name) {
+                errors.push(SemaError::WrongKind {
+                    name: name.to_string(),
+                    found: "part",
+                    expected: "solid",
+                    span,
+                    help: format!(
+                        "a part is placed once; to reuse its shape, declare it as `solid {name}Shape = …` and use that in both"
+                    ),
+                });
+            } else {
+                let help = match suggest::closest(name, self.decls.keys().copied()) {
+                    Some(s) => format!("did you mean `{s}`?"),
+                    None => "declare it first: `solid Name = box(…)`".to_string(),
+                };
+                errors.push(SemaError::Undefined {
+                    kind: "solid",
+                    name: name.to_string(),
+                    span,
+                    help,
+                });
+            }
+            return None;
+        };
+        self.used.insert(&decl.name.name);
+        if let Some(at) = stack.iter().position(|s| *s == name) {
+            let mut cycle: Vec<&str> = stack[at..].to_vec();
+            cycle.push(name);
+            errors.push(SemaError::RecursiveSolid {
+                name: name.to_string(),
+                cycle: cycle.join(" → "),
+                span,
+            });
+            return None;
+        }
+        match self.state.get(name) {
+            Some(State::Done(solid)) => return solid.clone(),
+            Some(State::InProgress) => return None,
+            None => {}
+        }
+        self.state.insert(&decl.name.name, State::InProgress);
+        stack.push(name);
+        let solid = self.resolve_in(&decl.body, stack, errors);
+        stack.pop();
+        self.state
+            .insert(&decl.name.name, State::Done(solid.clone()));
+        solid
+    }
+
+    fn primitive(&self, kind: &PrimitiveKind, errors: &mut Vec<SemaError>) -> Option<Solid> {
+        let before = errors.len();
+        let solid = match kind {
+            PrimitiveKind::Box { size } => {
+                let names = ["the size along x", "the size along y", "the size along z"];
+                let mut si = [0.0; 3];
+                for i in 0..3 {
+                    si[i] = self.positive(&size[i], names[i], errors);
+                }
+                Solid::Box { size: si }
+            }
+            PrimitiveKind::Cylinder { radius, height } => Solid::Cylinder {
+                radius: self.positive(radius, "the radius", errors),
+                height: self.positive(height, "the height", errors),
+            },
+            PrimitiveKind::Prism { polygon, height } => {
+                let points: Vec<[f64; 2]> = polygon
+                    .points
+                    .iter()
+                    .map(|p| p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors)))
+                    .collect();
+                let height = self.positive(height, "the height", errors);
+                let polygon = check_polygon(points, &polygon.points, polygon.span, errors)?;
+                Solid::Prism { polygon, height }
+            }
+        };
+        (errors.len() == before).then_some(solid)
+    }
+
+    /// A length that must be positive, in metres.
+    fn positive(&self, q: &Quantity, what: &str, errors: &mut Vec<SemaError>) -> f64 {
+        let before = errors.len();
+        let v = self.units.si(q, Kind::LENGTH, errors);
+        if errors.len() == before && v <= 0.0 {
+            errors.push(SemaError::OutOfRange {
+                what: what.to_string(),
+                bound: "positive",
+                value: printer::quantity(q),
+                span: q.span,
+                help: "sizes, radii and heights are greater than zero; to move a solid, use `@ translate(…)`".into(),
+            });
+        }
+        v
+    }
+}
+
+/// A simple polygon with positive area, returned counter-clockwise.
+fn check_polygon(
+    mut points: Vec<[f64; 2]>,
+    written: &[Point2],
+    span: Span,
+    errors: &mut Vec<SemaError>,
+) -> Option<Vec<[f64; 2]>> {
+    let help = "a prism's polygon lists at least three corners in order around its boundary, e.g. `[(0, 0), (40, 0), (0, 30)]`";
+    if points.len() < 3 {
+        errors.push(SemaError::BadPolygon {
+            problem: format!(
+                "has {} corner{}",
+                points.len(),
+                if points.len() == 1 { "" } else { "s" }
+            ),
+            span,
+            help: help.into(),
+        });
+        return None;
+    }
+    let n = points.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            if points[i] == points[j] {
+                errors.push(SemaError::BadPolygon {
+                    problem: "repeats a corner".into(),
+                    span: written[j].span,
+                    help: help.into(),
+                });
+                return None;
+            }
+        }
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            // Adjacent edges share a corner; that is not a crossing.
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            let (c, d) = (points[j], points[(j + 1) % n]);
+            if segments_meet(a, b, c, d) {
+                errors.push(SemaError::BadPolygon {
+                    problem: "crosses itself".into(),
+                    span: written[j].span,
+                    help: help.into(),
+                });
+                return None;
+            }
+        }
+    }
+    let area2: f64 = (0..n)
+        .map(|i| {
+            let (p, q) = (points[i], points[(i + 1) % n]);
+            p[0] * q[1] - q[0] * p[1]
+        })
+        .sum();
+    if area2 == 0.0 {
+        errors.push(SemaError::BadPolygon {
+            problem: "has no area".into(),
+            span,
+            help: help.into(),
+        });
+        return None;
+    }
+    if area2 < 0.0 {
+        points.reverse();
+    }
+    Some(points)
+}
+
+fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+}
+
+/// Whether segments ab and cd share a point (touching counts).
+fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
+    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    let on = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        r[0] >= p[0].min(q[0])
+            && r[0] <= p[0].max(q[0])
+            && r[1] >= p[1].min(q[1])
+            && r[1] <= p[1].max(q[1])
+    };
+    (d1 == 0.0 && on(c, d, a))
+        || (d2 == 0.0 && on(c, d, b))
+        || (d3 == 0.0 && on(a, b, c))
+        || (d4 == 0.0 && on(a, b, d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segments() {
+        assert!(segments_meet(
+            [0.0, 0.0],
+            [2.0, 2.0],
+            [0.0, 2.0],
+            [2.0, 0.0]
+        ));
+        assert!(!segments_meet(
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 1.0],
+            [1.0, 1.0]
+        ));
+        assert!(segments_meet(
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 1.0]
+        ));
+    }
+}

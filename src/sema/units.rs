@@ -1,0 +1,232 @@
+//! Units: every quantity converted to SI (m, rad, s) against what it must be.
+
+use super::error::SemaError;
+use crate::syntax::ast::{BaseUnit, Quantity, Range, Unit, UnitsDecl};
+use crate::syntax::printer;
+
+/// What a quantity measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dimension {
+    Length,
+    Angle,
+    Time,
+}
+
+impl Dimension {
+    fn of(base: BaseUnit) -> Dimension {
+        match base {
+            BaseUnit::Millimetre | BaseUnit::Centimetre | BaseUnit::Metre => Dimension::Length,
+            BaseUnit::Degree | BaseUnit::Radian => Dimension::Angle,
+            BaseUnit::Second | BaseUnit::Millisecond => Dimension::Time,
+        }
+    }
+
+    fn noun(self) -> &'static str {
+        match self {
+            Dimension::Length => "length",
+            Dimension::Angle => "angle",
+            Dimension::Time => "time",
+        }
+    }
+}
+
+/// A dimension, possibly per second (`per_second` = 1, 2, 3 for a velocity,
+/// an acceleration, a jerk).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Kind {
+    pub dimension: Dimension,
+    pub per_second: u8,
+}
+
+impl Kind {
+    pub const LENGTH: Kind = Kind::new(Dimension::Length, 0);
+    pub const ANGLE: Kind = Kind::new(Dimension::Angle, 0);
+    pub const TIME: Kind = Kind::new(Dimension::Time, 0);
+
+    pub const fn new(dimension: Dimension, per_second: u8) -> Kind {
+        Kind {
+            dimension,
+            per_second,
+        }
+    }
+
+    /// "a length", "an angular velocity", "a time".
+    pub fn phrase(self) -> String {
+        let rate = match self.per_second {
+            0 => None,
+            1 => Some("velocity"),
+            2 => Some("acceleration"),
+            _ => Some("jerk"),
+        };
+        match (self.dimension, rate) {
+            (Dimension::Length, None) => "a length".into(),
+            (Dimension::Angle, None) => "an angle".into(),
+            (Dimension::Time, None) => "a time".into(),
+            (Dimension::Length, Some(r)) => format!("a linear {r}"),
+            (Dimension::Angle, Some(r)) => format!("an angular {r}"),
+            (Dimension::Time, Some(r)) => format!("a time {r}"),
+        }
+    }
+
+    fn example(self) -> String {
+        let (value, unit) = match self.dimension {
+            Dimension::Length => ("40", "mm"),
+            Dimension::Angle => ("90", "deg"),
+            Dimension::Time => ("0.2", "s"),
+        };
+        match self.per_second {
+            0 => format!("`{value} {unit}`"),
+            1 => format!("`{value} {unit}/s`"),
+            n => format!("`{value} {unit}/s{n}`"),
+        }
+    }
+}
+
+/// The factor that takes a value in `base` to SI.
+fn factor(base: BaseUnit) -> f64 {
+    match base {
+        BaseUnit::Millimetre | BaseUnit::Millisecond => 1e-3,
+        BaseUnit::Centimetre => 1e-2,
+        BaseUnit::Metre | BaseUnit::Radian | BaseUnit::Second => 1.0,
+        BaseUnit::Degree => std::f64::consts::PI / 180.0,
+    }
+}
+
+/// The default units of a file, from its `units` line.
+#[derive(Clone, Debug, Default)]
+pub struct Units {
+    length: Option<BaseUnit>,
+    angle: Option<BaseUnit>,
+    time: Option<BaseUnit>,
+}
+
+impl Units {
+    pub fn from_decl(decl: Option<&UnitsDecl>, errors: &mut Vec<SemaError>) -> Units {
+        let mut units = Units::default();
+        let Some(decl) = decl else { return units };
+        let mut first = [None; 3];
+        for name in &decl.units {
+            if name.unit.per_second > 0 {
+                // Reported; its base unit still serves, so that bare numbers
+                // do not each report a missing unit.
+                errors.push(SemaError::RateAsDefault {
+                    unit: name.unit.to_string(),
+                    span: name.span,
+                });
+            }
+            let dimension = Dimension::of(name.unit.base);
+            let (slot, index) = match dimension {
+                Dimension::Length => (&mut units.length, 0),
+                Dimension::Angle => (&mut units.angle, 1),
+                Dimension::Time => (&mut units.time, 2),
+            };
+            match first[index] {
+                Some(first) => errors.push(SemaError::ConflictingUnits {
+                    what: dimension.noun(),
+                    span: name.span,
+                    first,
+                }),
+                None => {
+                    first[index] = Some(name.span);
+                    *slot = Some(name.unit.base);
+                }
+            }
+        }
+        units
+    }
+
+    fn default_for(&self, dimension: Dimension) -> Option<BaseUnit> {
+        match dimension {
+            Dimension::Length => self.length,
+            Dimension::Angle => self.angle,
+            Dimension::Time => self.time,
+        }
+    }
+
+    /// `q` in SI, or a diagnostic when it is not a `kind` (its value then reads as written).
+    pub fn si(&self, q: &Quantity, kind: Kind, errors: &mut Vec<SemaError>) -> f64 {
+        self.si_with(q, q.unit, kind, errors)
+    }
+
+    /// `q` in SI, reading a bare number in `inherited` (the unit written at the
+    /// other end of a range) before the file's default.
+    fn si_with(
+        &self,
+        q: &Quantity,
+        inherited: Option<Unit>,
+        kind: Kind,
+        errors: &mut Vec<SemaError>,
+    ) -> f64 {
+        let unit = match inherited {
+            Some(unit) => unit,
+            None => match self.default_for(kind.dimension) {
+                Some(base) => Unit {
+                    base,
+                    per_second: kind.per_second,
+                },
+                None => {
+                    errors.push(SemaError::MissingUnit {
+                        what: kind.phrase(),
+                        span: q.span,
+                        help: format!(
+                            "write the unit, e.g. {}, or declare the file's units on its first line: `units mm deg`",
+                            kind.example()
+                        ),
+                    });
+                    return q.value;
+                }
+            },
+        };
+        let found = Kind::new(Dimension::of(unit.base), unit.per_second);
+        if found != kind {
+            errors.push(SemaError::WrongDimension {
+                expected: kind.phrase(),
+                found: format!("{} (`{unit}`)", found.phrase()),
+                span: q.span,
+                help: format!("write {} here", kind.phrase_with_example()),
+            });
+            return q.value;
+        }
+        q.value * factor(unit.base)
+    }
+
+    /// A range in SI; a unit written after its high end alone applies to both.
+    /// A range is one value to the user: a wrong or missing unit is reported once.
+    pub fn range(&self, r: &Range, kind: Kind, errors: &mut Vec<SemaError>) -> (f64, f64) {
+        if r.lo.unit.is_none() && r.hi.unit.is_none() && self.default_for(kind.dimension).is_none()
+        {
+            let whole = Quantity {
+                span: r.span,
+                ..r.hi
+            };
+            self.si(&whole, kind, errors);
+            return (r.lo.value, r.hi.value);
+        }
+        let before = errors.len();
+        let hi = self.si(&r.hi, kind, errors);
+        if r.lo.unit.is_none() && errors.len() > before {
+            return (r.lo.value, hi);
+        }
+        let lo = self.si_with(&r.lo, r.lo.unit.or(r.hi.unit), kind, errors);
+        (lo, hi)
+    }
+
+    /// A non-empty range in SI, or a diagnostic.
+    pub fn proper_range(&self, r: &Range, kind: Kind, errors: &mut Vec<SemaError>) -> (f64, f64) {
+        let (lo, hi) = self.range(r, kind, errors);
+        if lo >= hi {
+            errors.push(SemaError::EmptyRange {
+                lo: printer::quantity(&r.lo),
+                hi: printer::quantity(&r.hi),
+                span: r.span,
+            });
+        }
+        (lo, hi)
+    }
+}
+
+impl Kind {
+    fn phrase_with_example(self) -> String {
+        format!("{}, e.g. {}", self.phrase(), self.example())
+    }
+}

@@ -1,0 +1,92 @@
+//! The checked model of each example: taught order, SI units, resolved tasks.
+
+use asmc::sema::model::{OpKind, PartId, RobotKind, Support};
+use asmc::sema::{Model, analyse};
+use std::f64::consts::PI;
+
+fn model(name: &str) -> Model {
+    let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("example is readable");
+    let ast = asmc::syntax::parse(&text).expect("example parses");
+    let analysis = analyse(&ast);
+    assert!(
+        analysis.diagnostics.is_empty(),
+        "{name}: {:?}",
+        analysis.diagnostics
+    );
+    analysis.model.expect("a model")
+}
+
+fn names(m: &Model) -> Vec<&str> {
+    m.parts.iter().map(|p| p.name.as_str()).collect()
+}
+
+#[test]
+fn pendulum_taught_order_is_the_thesis_order() {
+    let m = model("pendulum");
+    assert_eq!(
+        names(&m),
+        [
+            "Splate1", "Spacer1", "Spacer2", "Spacer3", "Spacer4", "Shaft", "Spiece", "Lever",
+            "Splate2"
+        ]
+    );
+    for (i, task) in m.program.tasks.iter().enumerate() {
+        assert_eq!(task.part, PartId(i), "task {} places part {i}", task.label);
+    }
+    assert_eq!(
+        m.program.tasks[6].description.as_deref(),
+        Some("Insertion of Spiece into Spacer1 and Spacer2.")
+    );
+}
+
+#[test]
+fn units_are_converted_to_si() {
+    let m = model("pendulum");
+    assert_eq!(m.robot.kind, RobotKind::Cylindrical { d1: 0.6 });
+    let theta1 = &m.robot.joints[0];
+    assert!((theta1.range.0 + 170.0 * PI / 180.0).abs() < 1e-12);
+    assert!((theta1.vmax - PI / 2.0).abs() < 1e-12);
+    let a2 = &m.robot.joints[1];
+    assert!((a2.range.1 - 0.7).abs() < 1e-12);
+    assert!((a2.amax - 0.8).abs() < 1e-12);
+    assert_eq!(m.robot.home, vec![0.0, 0.3, 0.0, 0.0]);
+    assert!((m.gripper.actuation - 0.2).abs() < 1e-12);
+    assert!((m.gripper.opening.1 - 0.13).abs() < 1e-12);
+    let lever = m.part(m.part_named("Lever").expect("Lever"));
+    assert!((lever.stock.yaw - PI / 2.0).abs() < 1e-12);
+}
+
+#[test]
+fn supports_resolve_to_parts_in_taught_order() {
+    let m = model("sample4");
+    let place = |task: usize| {
+        m.program.tasks[task]
+            .ops
+            .iter()
+            .find_map(|op| match &op.kind {
+                OpKind::Place { supports, .. } => Some(supports.clone()),
+                _ => None,
+            })
+            .expect("a place")
+    };
+    assert_eq!(place(0), vec![Support::Table]);
+    assert_eq!(
+        place(2),
+        vec![Support::Part(PartId(0)), Support::Part(PartId(1))]
+    );
+    assert_eq!(place(3), vec![Support::Part(PartId(1))]);
+}
+
+#[test]
+fn every_example_checks_clean() {
+    for (name, parts) in [
+        ("sample4", 4),
+        ("random8", 8),
+        ("best7", 7),
+        ("worst7", 7),
+        ("pendulum", 9),
+    ] {
+        assert_eq!(model(name).parts.len(), parts, "{name}");
+    }
+}
