@@ -7,6 +7,7 @@
 //! values and diagnostics, and the binary (`src/main.rs`) decides what to show.
 
 pub mod diagnostics;
+pub mod geom;
 pub mod io;
 pub mod sema;
 pub mod suggest;
@@ -20,7 +21,14 @@ pub fn check(file: &SourceFile) -> (Option<sema::Model>, Vec<BoxedDiagnostic>) {
     match syntax::parse(&file.text) {
         Ok(ast) => {
             let analysis = sema::analyse(&ast);
-            (analysis.model, diagnostics::boxed(analysis.diagnostics))
+            let mut diags = diagnostics::boxed(analysis.diagnostics);
+            let Some(model) = analysis.model else {
+                return (None, diags);
+            };
+            let (_, geometry) = geom::check(&model);
+            let clean = geometry.is_empty();
+            diags.extend(diagnostics::boxed(geometry));
+            (clean.then_some(model), diags)
         }
         Err(errors) => (None, diagnostics::boxed(errors)),
     }

@@ -97,3 +97,8 @@ fn syntax() {
 fn sema() {
     check_phase("sema");
 }
+
+#[test]
+fn geom() {
+    check_phase("geom");
+}

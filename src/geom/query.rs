@@ -1,0 +1,222 @@
+//! Exact queries between placed solids: contact, overlap, blocking, first contact.
+
+use super::region::{AREA_TOLERANCE, Region};
+use super::stack::{Stack, Z_TOLERANCE};
+use crate::sema::model::Axis;
+use crate::syntax::ast::Dim;
+
+/// Volumes at or below this (m³, i.e. 10⁻³ mm³) count as no overlap.
+pub const VOLUME_TOLERANCE: f64 = 1e-12;
+
+/// The area over which `upper`'s downward faces lie on `lower`'s upward faces.
+pub fn contact_area(upper: &Stack, lower: &Stack) -> f64 {
+    let tops = lower.top_faces();
+    let mut area = 0.0;
+    for (z, bottom) in upper.bottom_faces() {
+        for (zt, top) in &tops {
+            if (z - zt).abs() <= Z_TOLERANCE {
+                area += bottom.overlap_area(top);
+            }
+        }
+    }
+    area
+}
+
+/// The volume two solids share.
+pub fn overlap_volume(a: &Stack, b: &Stack) -> f64 {
+    let mut volume = 0.0;
+    for sa in &a.slabs {
+        for sb in &b.slabs {
+            let dz = sa.z1.min(sb.z1) - sa.z0.max(sb.z0);
+            if dz > Z_TOLERANCE {
+                volume += sa.region.overlap_area(&sb.region) * dz;
+            }
+        }
+    }
+    volume
+}
+
+/// The smallest vertical gap between a face of `upper` looking down and a face
+/// of `lower` looking up, below it, where the two overlap in plan.
+pub fn gap_below(upper: &Stack, lower: &Stack) -> Option<f64> {
+    let tops = lower.top_faces();
+    let mut best: Option<f64> = None;
+    for (z, bottom) in upper.bottom_faces() {
+        for (zt, top) in &tops {
+            let gap = z - zt;
+            if gap >= -Z_TOLERANCE && bottom.overlaps(top) {
+                best = Some(best.map_or(gap, |b: f64| b.min(gap)));
+            }
+        }
+    }
+    best.map(|g| g.max(0.0))
+}
+
+/// Whether `placed` is in the way of `inserted` arriving at its pose by a
+/// straight motion along `motion` from far away: does it meet the volume the
+/// inserted solid sweeps?
+pub fn blocks_insertion(placed: &Stack, inserted: &Stack, motion: Axis) -> bool {
+    match motion.dim {
+        Dim::Z => placed.slabs.iter().any(|p| {
+            inserted.slabs.iter().any(|s| {
+                // Coming down (−z), the part swept everything above its slabs.
+                let in_path = if motion.negative {
+                    p.z1 > s.z0 + Z_TOLERANCE
+                } else {
+                    p.z0 < s.z1 - Z_TOLERANCE
+                };
+                in_path && p.region.overlaps(&s.region)
+            })
+        }),
+        dim => {
+            let (Some(a), Some(b)) = (placed.bounds(), inserted.bounds()) else {
+                return false;
+            };
+            let reach = (0..3)
+                .map(|i| a.max[i].max(b.max[i]) - a.min[i].min(b.min[i]))
+                .sum::<f64>()
+                + 1.0;
+            let mut back = [0.0; 2];
+            back[dim.index()] = if motion.negative { reach } else { -reach };
+            placed.slabs.iter().any(|p| {
+                inserted.slabs.iter().any(|s| {
+                    let dz = p.z1.min(s.z1) - p.z0.max(s.z0);
+                    dz > Z_TOLERANCE && p.region.overlaps(&swept(&s.region, back))
+                })
+            })
+        }
+    }
+}
+
+/// The region covered by `region` moving by `offset` (a Minkowski sum with a segment).
+fn swept(region: &Region, offset: [f64; 2]) -> Region {
+    region.triangles().iter().fold(region.clone(), |acc, t| {
+        let mut points: Vec<[f64; 2]> = t.to_vec();
+        points.extend(t.iter().map(|p| [p[0] + offset[0], p[1] + offset[1]]));
+        acc.union(&Region::polygon(&convex_hull(points)))
+    })
+}
+
+/// Convex hull (counter-clockwise) by Andrew's monotone chain.
+fn convex_hull(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    points.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
+    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * points.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+/// A convex piece of a stack: a triangle × a z-interval.
+struct Piece {
+    triangle: [[f64; 2]; 3],
+    z: [f64; 2],
+}
+
+fn pieces(stack: &Stack) -> Vec<Piece> {
+    stack
+        .slabs
+        .iter()
+        .flat_map(|s| {
+            s.region.triangles().into_iter().map(move |triangle| Piece {
+                triangle,
+                z: [s.z0, s.z1],
+            })
+        })
+        .collect()
+}
+
+/// The first fraction `t ∈ [0, 1]` of the straight motion `moving + t·motion`
+/// at which it shares volume with `fixed` (0 if it does from the start), or
+/// `None` if the whole motion is free. Touching is not contact.
+pub fn first_contact(moving: &Stack, fixed: &Stack, motion: [f64; 3]) -> Option<f64> {
+    let (Some(a), Some(b)) = (moving.bounds(), fixed.bounds()) else {
+        return None;
+    };
+    // Broad test on the box swept by the moving solid.
+    let swept_min = [0, 1, 2].map(|i| a.min[i] + motion[i].min(0.0));
+    let swept_max = [0, 1, 2].map(|i| a.max[i] + motion[i].max(0.0));
+    if (0..3).any(|i| swept_max[i] <= b.min[i] || b.max[i] <= swept_min[i]) {
+        return None;
+    }
+    let fixed_pieces = pieces(fixed);
+    let mut first: Option<f64> = None;
+    for m in pieces(moving) {
+        for f in &fixed_pieces {
+            if let Some(t) = piece_contact(&m, f, motion)
+                && first.is_none_or(|best| t < best)
+            {
+                first = Some(t);
+            }
+        }
+    }
+    first
+}
+
+/// Swept separating-axis test of two convex pieces.
+fn piece_contact(m: &Piece, f: &Piece, v: [f64; 3]) -> Option<f64> {
+    const EPS: f64 = 1e-9;
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    // Overlap along an axis: m_min + s·t < f_max − ε and m_max + s·t > f_min + ε.
+    let mut axis = |m_min: f64, m_max: f64, f_min: f64, f_max: f64, s: f64| -> bool {
+        let (upper, lower) = (f_max - EPS - m_min, f_min + EPS - m_max);
+        if s.abs() < 1e-15 {
+            return upper > 0.0 && lower < 0.0;
+        }
+        let (t1, t2) = (upper / s, lower / s);
+        let (enter, exit) = if s > 0.0 { (t2, t1) } else { (t1, t2) };
+        lo = lo.max(enter);
+        hi = hi.min(exit);
+        lo < hi
+    };
+    if !axis(m.z[0], m.z[1], f.z[0], f.z[1], v[2]) {
+        return None;
+    }
+    for tri in [&m.triangle, &f.triangle] {
+        for i in 0..3 {
+            let (p, q) = (tri[i], tri[(i + 1) % 3]);
+            let n = [q[1] - p[1], p[0] - q[0]];
+            let project = |t: &[[f64; 2]; 3]| {
+                let d = t.map(|c| c[0] * n[0] + c[1] * n[1]);
+                (d[0].min(d[1]).min(d[2]), d[0].max(d[1]).max(d[2]))
+            };
+            let (m_min, m_max) = project(&m.triangle);
+            let (f_min, f_max) = project(&f.triangle);
+            let len = n[0].hypot(n[1]);
+            if len == 0.0 {
+                continue;
+            }
+            let s = (v[0] * n[0] + v[1] * n[1]) / len;
+            if !axis(m_min / len, m_max / len, f_min / len, f_max / len, s) {
+                return None;
+            }
+        }
+    }
+    (hi > 0.0 && lo < 1.0 && hi - lo > 1e-12).then(|| lo.max(0.0))
+}
+
+/// Whether two footprints overlap with positive area (the planner's pair test).
+pub fn footprints_overlap(a: &Region, b: &Region) -> bool {
+    a.overlap_area(b) > AREA_TOLERANCE
+}
