@@ -114,7 +114,8 @@ pub fn summary(file: &SourceFile, diagnostics: &[BoxedDiagnostic]) -> String {
     format!("{} in {}", parts.join(", "), file.name)
 }
 
-fn plural(n: usize, word: &str) -> String {
+/// `1 error`, `2 errors`.
+pub fn plural(n: usize, word: &str) -> String {
     if n == 1 {
         format!("1 {word}")
     } else {

@@ -107,12 +107,12 @@ fn check(path: &str, format: Format) -> ExitCode {
     if format == Format::Human && !diagnostics::has_errors(&diags) {
         match model {
             Some(m) => eprintln!(
-                "{}: ok ({} parts, {} tasks, robot {} with {} joints)",
+                "{}: ok ({}, {}, robot {} with {})",
                 file.name,
-                m.parts.len(),
-                m.program.tasks.len(),
+                diagnostics::plural(m.parts.len(), "part"),
+                diagnostics::plural(m.program.tasks.len(), "task"),
                 m.robot.name,
-                m.robot.joints.len()
+                diagnostics::plural(m.robot.joints.len(), "joint")
             ),
             None => eprintln!("{}: ok (no program)", file.name),
         }

@@ -154,7 +154,7 @@ pub enum SemaError {
     #[error("the workcell has a second {what}")]
     #[diagnostic(
         code(asmc::E0131),
-        help("a workcell has one table, one robot and one gripper")
+        help("a workcell has one table, one robot, one gripper and at most one `home`")
     )]
     SecondMember {
         what: &'static str,
@@ -177,7 +177,9 @@ pub enum SemaError {
     #[error("the file has a second {what}")]
     #[diagnostic(
         code(asmc::E0133),
-        help("a file holds one workcell and one program; put other programs in their own files")
+        help(
+            "a file holds one workcell and one program; put each other {what} in a file of its own"
+        )
     )]
     SecondItem {
         what: &'static str,
@@ -396,21 +398,11 @@ pub enum SemaError {
         first: Span,
     },
 
-    #[error("the task `{task}` places no part")]
-    #[diagnostic(
-        code(asmc::E0161),
-        help("each task ends by placing the part it picked: add `place … on … at …`")
-    )]
-    TaskPlacesNothing {
-        task: String,
-        #[label("no `place` in this task")]
-        span: Span,
-    },
-
-    #[error("`{part}` is placed at yaw {placed} but is held at yaw {held}")]
+    #[error("`{part}` is {verb} at yaw {placed} but is held at yaw {held}")]
     #[diagnostic(code(asmc::E0162))]
     YawMismatch {
         part: String,
+        verb: &'static str,
         placed: String,
         held: String,
         #[label("yaw {placed}")]
@@ -419,15 +411,14 @@ pub enum SemaError {
         help: String,
     },
 
-    #[error("`{part}` is placed tilted: it was turned {angle} about {axis}")]
+    #[error("`{part}` is placed tilted by {angle}")]
     #[diagnostic(
         code(asmc::E0163),
-        help("parts are inserted upright; turn it back about {axis} before placing it")
+        help("parts are inserted upright: undo the turns about x and y before placing it")
     )]
     PlacedTilted {
         part: String,
         angle: String,
-        axis: String,
         #[label("not upright")]
         span: Span,
     },

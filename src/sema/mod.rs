@@ -89,6 +89,14 @@ pub fn analyse(file: &File) -> Analysis {
                 span: name.span,
                 first,
             });
+            // A part named like an earlier solid is still a part, so that the
+            // program's references to it do not each report it missing.
+            if let Item::Part(p) = item
+                && !parts.iter().any(|q| q.name.name == p.name.name)
+            {
+                solids.remove(p.name.name.as_str());
+                parts.push(p);
+            }
             continue;
         }
         declared.insert(&name.name, name.span);
@@ -118,6 +126,16 @@ pub fn analyse(file: &File) -> Analysis {
 
     let cell =
         workcell.map(|w| workcell::check(w, &units, &mut resolver, &part_names.names, &mut errors));
+    if let Some(table) = workcell.and_then(table_name)
+        && let Some(&first) = declared.get(table.name.as_str())
+    {
+        errors.push(SemaError::Duplicate {
+            kind: "name",
+            name: table.name.clone(),
+            span: table.span,
+            first,
+        });
+    }
 
     let mut sorted: Vec<&SolidDecl> = solids.values().copied().collect();
     sorted.sort_by_key(|s| s.span.start);
@@ -186,6 +204,14 @@ pub fn analyse(file: &File) -> Analysis {
         model,
         diagnostics: errors,
     }
+}
+
+/// The name of the workcell's (first) table.
+fn table_name(w: &Workcell) -> Option<&crate::syntax::ast::Ident> {
+    w.members.iter().find_map(|m| match &m.kind {
+        crate::syntax::ast::MemberKind::Table { name, .. } => Some(name),
+        _ => None,
+    })
 }
 
 fn check_cell_name(

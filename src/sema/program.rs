@@ -41,12 +41,44 @@ enum State {
     Placed { placed: Span },
 }
 
-/// The part in the gripper and how it has been turned since it was picked.
+/// A rotation matrix, rows first.
+type Rotation = [[f64; 3]; 3];
+
+/// The part in the gripper and how it is turned in the world.
 struct Held {
     part: usize,
     picked: Span,
-    yaw: f64,
-    tilt: [f64; 2],
+    orientation: Rotation,
+}
+
+/// The rotation by `angle` about a world axis.
+fn about(dim: Dim, angle: f64) -> Rotation {
+    let (s, c) = angle.sin_cos();
+    match dim {
+        Dim::X => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        Dim::Y => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        Dim::Z => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }
+}
+
+fn compose(a: &Rotation, b: &Rotation) -> Rotation {
+    let mut out = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    out
+}
+
+/// The turn about z of an upright orientation.
+fn yaw_of(r: &Rotation) -> f64 {
+    r[1][0].atan2(r[0][0])
+}
+
+/// The angle between the part's up axis and the world's.
+fn tilt_of(r: &Rotation) -> f64 {
+    r[2][2].clamp(-1.0, 1.0).acos()
 }
 
 pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaError>) -> Checked {
@@ -75,7 +107,6 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
             });
             continue;
         }
-        let task_errors = errors.len();
         // After a name that does not resolve, what the gripper holds is a guess:
         // gripper-state errors in the rest of the task would be cascades.
         let mut poisoned = false;
@@ -129,8 +160,7 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                             held = Some(Held {
                                 part,
                                 picked: op.span,
-                                yaw: stock.map_or(0.0, |s| s.yaw),
-                                tilt: [0.0; 2],
+                                orientation: about(Dim::Z, stock.map_or(0.0, |s| s.yaw)),
                             });
                         }
                     }
@@ -139,12 +169,19 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                 ast::OpKind::Move {
                     via, to, linear, ..
                 } => {
-                    if holding.is_none() && !poisoned {
-                        not_held(name, "moved", op.span, state[part], &held, cx, errors);
+                    let to_si = pose(cx.units, to, errors);
+                    match holding {
+                        // A move keeps the part's turn; a yaw written on it must agree.
+                        Some(h) if to.yaw.is_some() => {
+                            check_yaw(name, "moved", h, to, to_si.yaw, errors)
+                        }
+                        Some(_) => {}
+                        None if poisoned => {}
+                        None => not_held(name, "moved", op.span, state[part], &held, cx, errors),
                     }
                     OpKind::Move {
                         via: via.iter().map(|p| point(cx.units, p, errors)).collect(),
-                        to: pose(cx.units, to, errors),
+                        to: to_si,
                         linear: *linear,
                     }
                 }
@@ -160,14 +197,11 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                         errors.push(cannot_rotate(robot, axis, op.span));
                     }
                     match held.as_mut().filter(|h| h.part == part) {
-                        Some(h) => {
+                        Some(h) if angle_si.is_finite() => {
                             let signed = if axis.negative { -angle_si } else { angle_si };
-                            match axis.dim {
-                                Dim::Z => h.yaw += signed,
-                                Dim::X => h.tilt[0] += signed,
-                                Dim::Y => h.tilt[1] += signed,
-                            }
+                            h.orientation = compose(&about(axis.dim, signed), &h.orientation);
                         }
+                        Some(_) => {}
                         None if poisoned => {}
                         None => not_held(name, "rotated", op.span, state[part], &held, cx, errors),
                     }
@@ -196,7 +230,8 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                             not_held(name, "placed", op.span, state[part], &held, cx, errors)
                         }
                         (_, Some(h)) => {
-                            check_orientation(name, h, at, at_si.yaw, errors);
+                            check_upright(name, h, at, errors);
+                            check_yaw(name, "placed", h, at, at_si.yaw, errors);
                             if let Some((_, first)) = placed_here {
                                 errors.push(SemaError::TaskPlacesTwo {
                                     task: task.label.name.clone(),
@@ -241,19 +276,16 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
             state[h.part] = State::Waiting;
             troubled[h.part] = true;
         }
-        match placed_here {
-            Some((part, _)) => tasks.push(Task {
+        // A task that places nothing has reported why: it ends holding the
+        // part, or it never held one.
+        if let Some((part, _)) = placed_here {
+            tasks.push(Task {
                 label: task.label.name.clone(),
                 description: task.description.as_ref().map(|d| d.value.clone()),
                 part,
                 ops,
                 span: task.span,
-            }),
-            None if errors.len() > task_errors || poisoned => {}
-            None => errors.push(SemaError::TaskPlacesNothing {
-                task: task.label.name.clone(),
-                span: task.span,
-            }),
+            });
         }
     }
     for (part, s) in state.iter().enumerate() {
@@ -395,35 +427,43 @@ fn check_supports(
     out
 }
 
-/// The pose's yaw must be how the part is held; it must not be tilted.
-fn check_orientation(
+/// A part is inserted upright.
+fn check_upright(name: &str, held: &Held, at: &ast::Pose, errors: &mut Vec<SemaError>) {
+    let tilt = tilt_of(&held.orientation);
+    if tilt > 1e-9 {
+        errors.push(SemaError::PlacedTilted {
+            part: name.to_string(),
+            angle: degrees(tilt),
+            span: at.span,
+        });
+    }
+}
+
+/// A pose's yaw must be the turn the part is held at.
+fn check_yaw(
     name: &str,
+    verb: &'static str,
     held: &Held,
     at: &ast::Pose,
     yaw: f64,
     errors: &mut Vec<SemaError>,
 ) {
-    for (i, axis) in ["x", "y"].iter().enumerate() {
-        if !is_whole_turn(held.tilt[i]) {
-            errors.push(SemaError::PlacedTilted {
-                part: name.to_string(),
-                angle: degrees(held.tilt[i]),
-                axis: axis.to_string(),
-                span: at.span,
-            });
-        }
+    if !yaw.is_finite() || tilt_of(&held.orientation) > 1e-9 {
+        return;
     }
-    let difference = wrap(yaw - held.yaw);
+    let held_yaw = yaw_of(&held.orientation);
+    let difference = wrap(yaw - held_yaw);
     if !is_whole_turn(difference) {
         errors.push(SemaError::YawMismatch {
             part: name.to_string(),
+            verb,
             placed: degrees(yaw),
-            held: degrees(held.yaw),
+            held: degrees(held_yaw),
             span: at.yaw.map_or(at.span, |y| y.span),
             help: format!(
-                "turn it first with `rotate {name} by {} about z`, or place it `yaw {}`",
+                "turn it first with `rotate {name} by {} about z`, or write `yaw {}`",
                 degrees(difference),
-                degrees(held.yaw)
+                degrees(held_yaw)
             ),
         });
     }

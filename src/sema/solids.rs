@@ -16,6 +16,9 @@ pub struct Solids<'a> {
     part_names: Vec<&'a str>,
     state: HashMap<&'a str, State>,
     used: HashSet<&'a str>,
+    /// Off while checking unused declarations: their references do not make
+    /// a solid used.
+    marking: bool,
     units: &'a Units,
 }
 
@@ -36,6 +39,7 @@ impl<'a> Solids<'a> {
             part_names,
             state: HashMap::new(),
             used: HashSet::new(),
+            marking: true,
             units,
         }
     }
@@ -52,7 +56,9 @@ impl<'a> Solids<'a> {
             return;
         }
         self.state.insert(name, State::InProgress);
+        self.marking = false;
         let solid = self.resolve_in(&decl.body, &mut vec![name], errors);
+        self.marking = true;
         self.state.insert(name, State::Done(solid));
     }
 
@@ -132,7 +138,9 @@ impl<'a> Solids<'a> {
             }
             return None;
         };
-        self.used.insert(&decl.name.name);
+        if self.marking {
+            self.used.insert(&decl.name.name);
+        }
         if let Some(at) = stack.iter().position(|s| *s == name) {
             let mut cycle: Vec<&str> = stack[at..].to_vec();
             cycle.push(name);

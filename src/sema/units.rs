@@ -143,7 +143,8 @@ impl Units {
         }
     }
 
-    /// `q` in SI, or a diagnostic when it is not a `kind` (its value then reads as written).
+    /// `q` in SI, or a diagnostic when it is not a `kind`. A value that failed
+    /// reads as NaN, so that no later comparison reports it a second time.
     pub fn si(&self, q: &Quantity, kind: Kind, errors: &mut Vec<SemaError>) -> f64 {
         self.si_with(q, q.unit, kind, errors)
     }
@@ -173,7 +174,7 @@ impl Units {
                             kind.example()
                         ),
                     });
-                    return q.value;
+                    return f64::NAN;
                 }
             },
         };
@@ -185,7 +186,7 @@ impl Units {
                 span: q.span,
                 help: format!("write {} here", kind.phrase_with_example()),
             });
-            return q.value;
+            return f64::NAN;
         }
         q.value * factor(unit.base)
     }
@@ -200,12 +201,12 @@ impl Units {
                 ..r.hi
             };
             self.si(&whole, kind, errors);
-            return (r.lo.value, r.hi.value);
+            return (f64::NAN, f64::NAN);
         }
         let before = errors.len();
         let hi = self.si(&r.hi, kind, errors);
         if r.lo.unit.is_none() && errors.len() > before {
-            return (r.lo.value, hi);
+            return (f64::NAN, hi);
         }
         let lo = self.si_with(&r.lo, r.lo.unit.or(r.hi.unit), kind, errors);
         (lo, hi)

@@ -180,7 +180,7 @@ fn check_home(
         };
         if let Some((_, first)) = home[index] {
             errors.push(SemaError::Duplicate {
-                kind: "home value of joint",
+                kind: "value in `home` for the joint",
                 name: v.joint.name.clone(),
                 span: v.span,
                 first,
@@ -364,6 +364,7 @@ fn check_robot(
                 tool = Some((point(units, p, errors), member.span));
             }
             RobotMemberKind::Joint(j) => {
+                // Reported, but kept: the robot's shape is still checked with it.
                 if let Some((first, _)) = joints.iter().find(|(k, _)| k.name == j.name.name) {
                     errors.push(SemaError::Duplicate {
                         kind: "joint",
@@ -371,7 +372,6 @@ fn check_robot(
                         span: j.name.span,
                         first: first.span,
                     });
-                    continue;
                 }
                 joints.push((check_joint(j, member.span, units, errors), j));
             }
@@ -429,6 +429,15 @@ fn check_cylindrical(
     let mut d1 = None;
     for (name, value) in params {
         if name.name == "d1" {
+            if *value <= 0.0 {
+                errors.push(SemaError::OutOfRange {
+                    what: "the column height `d1`".into(),
+                    bound: "positive",
+                    value: format!("{} mm", printer::number(value * 1e3)),
+                    span: name.span,
+                    help: "`d1` is the height of the arm above the robot's base".into(),
+                });
+            }
             d1 = Some(*value);
         } else {
             errors.push(SemaError::UnknownRobotParam {
