@@ -30,6 +30,40 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
     },
+    /// Plan the assembly: precedence matrices, constraint graph, feasible sequences.
+    ///
+    /// Prints the intersection matrix IM and the precedence constraint matrix
+    /// CM in the thesis' layout, the constraint graph's edges, the number of
+    /// geometric checks and the exact number of feasible sequences.
+    Plan {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// How to print the plan.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+        /// List the feasible sequences, `SeqNo : N Table => …`, in the order of
+        /// the thesis' Appendix A (sequence 1 is the taught order).
+        #[arg(long)]
+        sequences: bool,
+        /// With `--sequences`: print at most N.
+        #[arg(long, value_name = "N", requires = "sequences")]
+        limit: Option<u64>,
+        /// With `--sequences`: start after the first K (no walk over them).
+        #[arg(long, value_name = "K", requires = "sequences", default_value = "0")]
+        skip: String,
+        /// With `--sequences`: print them all, however many.
+        #[arg(long, requires = "sequences", conflicts_with = "limit")]
+        all: bool,
+        /// Draw the feasible assembly tree (cut after `--tree-nodes` nodes).
+        #[arg(long)]
+        tree: bool,
+        /// The most nodes of the tree to draw.
+        #[arg(long, value_name = "N", default_value_t = 500)]
+        tree_nodes: usize,
+        /// Print a Graphviz DOT graph instead: the constraint graph or the assembly tree.
+        #[arg(long, value_enum)]
+        dot: Option<Dot>,
+    },
     /// Print a program in canonical form.
     ///
     /// Without options, prints the canonical form on standard output.
@@ -46,6 +80,14 @@ enum Command {
 }
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Dot {
+    /// The constraint graph CG.
+    Graph,
+    /// The feasible assembly tree.
+    Tree,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
 enum Format {
     /// Diagnostics drawn against the source, for people.
     Human,
@@ -58,6 +100,29 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Check { file, format } => check(&file, format),
         Command::Fmt { file, check, write } => fmt(&file, check, write),
+        Command::Plan {
+            file,
+            format,
+            sequences,
+            limit,
+            skip,
+            all,
+            tree,
+            tree_nodes,
+            dot,
+        } => plan(
+            &file,
+            format,
+            PlanOutput {
+                sequences,
+                limit,
+                skip,
+                all,
+                tree,
+                tree_nodes,
+                dot,
+            },
+        ),
     }
 }
 
@@ -102,7 +167,8 @@ fn check(path: &str, format: Format) -> ExitCode {
         Ok(file) => file,
         Err(code) => return code,
     };
-    let (model, diags) = asmc::check(&file);
+    let checked = asmc::check(&file);
+    let (model, diags) = (checked.model, checked.diagnostics);
     let code = report(&file, &diags, format);
     if format == Format::Human && !diagnostics::has_errors(&diags) {
         match model {
@@ -154,4 +220,111 @@ fn fmt(path: &str, check: bool, write: bool) -> ExitCode {
     }
     print!("{formatted}");
     ExitCode::SUCCESS
+}
+
+/// What `asmc plan` prints besides the report.
+struct PlanOutput {
+    sequences: bool,
+    limit: Option<u64>,
+    skip: String,
+    all: bool,
+    tree: bool,
+    tree_nodes: usize,
+    dot: Option<Dot>,
+}
+
+/// More sequences than this are listed only with `--limit` or `--all`.
+const SEQUENCE_GUARD: u64 = 1_000_000;
+
+fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
+    use asmc::plan::{enumerate::Extensions, graph, report};
+    use num_bigint::BigUint;
+    use std::io::Write;
+
+    let file = match read(path, format) {
+        Ok(file) => file,
+        Err(code) => return code,
+    };
+    let (_, plan, warnings) = match asmc::plan(&file) {
+        Ok(planned) => planned,
+        Err(diags) => return report(&file, &diags, format),
+    };
+    if !warnings.is_empty() {
+        report(&file, &warnings, Format::Human);
+    }
+    let skip: BigUint = match out.skip.parse() {
+        Ok(k) => k,
+        Err(_) => {
+            eprintln!("error: `--skip {}` is not a whole number", out.skip);
+            return ExitCode::from(2);
+        }
+    };
+    let stdout = std::io::stdout();
+    let mut w = std::io::BufWriter::new(stdout.lock());
+    let result = (|| -> std::io::Result<ExitCode> {
+        if let Some(dot) = out.dot {
+            let text = match dot {
+                Dot::Graph => graph::constraint_graph_dot(&plan),
+                Dot::Tree => graph::assembly_tree_dot(&plan, out.tree_nodes),
+            };
+            w.write_all(text.as_bytes())?;
+            return Ok(ExitCode::SUCCESS);
+        }
+        if out.sequences {
+            let total = &plan.counts.sequences;
+            let remaining = if &skip < total {
+                total - &skip
+            } else {
+                BigUint::ZERO
+            };
+            if out.limit.is_none() && !out.all && remaining > BigUint::from(SEQUENCE_GUARD) {
+                eprintln!(
+                    "error: the assembly has {total} feasible sequences; listing {remaining} of them would not end soon"
+                );
+                eprintln!(
+                    "  help: choose a window with `--limit N` (and `--skip K`), or pass `--all`"
+                );
+                return Ok(ExitCode::FAILURE);
+            }
+            let mut walk = Extensions::<u128>::starting_at(&plan.poset, &skip);
+            let mut number = skip + 1u32;
+            let mut printed = 0u64;
+            while out.limit.is_none_or(|l| printed < l) {
+                let Some(order) = walk.next_sequence() else {
+                    break;
+                };
+                writeln!(
+                    w,
+                    "{}",
+                    report::sequence_line(&plan, &number.to_string(), order)
+                )?;
+                number += 1u32;
+                printed += 1;
+            }
+            return Ok(ExitCode::SUCCESS);
+        }
+        match format {
+            Format::Json => {
+                let json = serde_json::to_string_pretty(&report::json(&plan)).unwrap_or_default();
+                writeln!(w, "{json}")?;
+            }
+            Format::Human => {
+                w.write_all(report::text(&plan).as_bytes())?;
+                if out.tree {
+                    writeln!(w)?;
+                    w.write_all(graph::assembly_tree_text(&plan, out.tree_nodes).as_bytes())?;
+                }
+            }
+        }
+        Ok(ExitCode::SUCCESS)
+    })();
+    match result.and_then(|code| w.flush().map(|_| code)) {
+        Ok(code) => code,
+        // A reader that stops early (`| head`) is not an error.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: cannot write the output: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -13,9 +13,13 @@ use asmc::syntax::ast::Dim;
 fn model(name: &str) -> Model {
     let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).expect("example is readable");
-    let (model, diags) = asmc::check(&asmc::diagnostics::SourceFile::new(path, text));
-    assert!(diags.is_empty(), "{name}: {} diagnostics", diags.len());
-    model.expect("a model")
+    let checked = asmc::check(&asmc::diagnostics::SourceFile::new(path, text));
+    assert!(
+        checked.diagnostics.is_empty(),
+        "{name}: {} diagnostics",
+        checked.diagnostics.len()
+    );
+    checked.model.expect("a model")
 }
 
 /// The upper triangle of an IM over the parts (the table row left out),

@@ -1,0 +1,224 @@
+//! Exact counting of feasible sequences (linear extensions) without
+//! enumerating them: dynamic programming over the lattice of downsets, one
+//! independent component at a time, combined by a multinomial.
+
+use super::poset::{Bits, Poset, Wide, masks};
+use num_bigint::BigUint;
+use num_traits::{One, Zero};
+use std::collections::HashMap;
+
+type Map<K, V> = HashMap<K, V, foldhash::fast::FixedState>;
+
+/// The number of feasible sequences and the size of the downset lattice.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Counts {
+    /// Linear extensions of the order.
+    pub sequences: BigUint,
+    /// Downsets of the order (the empty one included): the product over components.
+    pub downsets: BigUint,
+    /// The largest component, in elements.
+    pub largest_component: usize,
+}
+
+/// The most downsets of one size the counter keeps (about 1 GB of keys and
+/// counts at worst): a lattice wider than this is refused, not started.
+pub const LEVEL_LIMIT: usize = 20_000_000;
+
+/// A component whose lattice is too wide to count: its number of elements.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TooWide(pub usize);
+
+/// Count the linear extensions of `poset` exactly.
+pub fn count(poset: &Poset) -> Result<Counts, TooWide> {
+    let mut sequences = BigUint::one();
+    let mut downsets = BigUint::one();
+    let mut largest = 0;
+    let mut placed = 0u64;
+    for component in poset.components() {
+        let sub = poset.restrict(&component);
+        let (c, d) = count_connected(&sub).ok_or(TooWide(component.len()))?;
+        let k = component.len() as u64;
+        // Interleave this component's k elements among the `placed` before it.
+        sequences *= c * binomial(placed + k, k);
+        downsets *= d;
+        placed += k;
+        largest = largest.max(component.len());
+    }
+    Ok(Counts {
+        sequences,
+        downsets,
+        largest_component: largest,
+    })
+}
+
+/// Linear extensions and downsets of one component; `None` if too wide.
+fn count_connected(poset: &Poset) -> Option<(BigUint, BigUint)> {
+    let (c, d) = if poset.len() <= 128 {
+        // Fixed-width counts while they fit; big integers when they do not.
+        match levels::<u128, u128>(poset) {
+            Ok((c, d)) => (BigUint::from(c), d),
+            Err(Stop::Overflow) => levels::<u128, BigUint>(poset).ok()?,
+            Err(Stop::TooWide) => return None,
+        }
+    } else {
+        levels::<Wide, BigUint>(poset).ok()?
+    };
+    Some((c, BigUint::from(d)))
+}
+
+enum Stop {
+    Overflow,
+    TooWide,
+}
+
+/// A count that may overflow.
+trait Count: Clone {
+    fn unit() -> Self;
+    fn add(&mut self, other: &Self) -> bool;
+}
+
+impl Count for u128 {
+    fn unit() -> u128 {
+        1
+    }
+    fn add(&mut self, other: &u128) -> bool {
+        match self.checked_add(*other) {
+            Some(v) => {
+                *self = v;
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+impl Count for BigUint {
+    fn unit() -> BigUint {
+        One::one()
+    }
+    fn add(&mut self, other: &BigUint) -> bool {
+        *self += other;
+        true
+    }
+}
+
+/// Sweep the lattice level by level (downsets of size k → size k + 1),
+/// keeping two levels: the number of ways to reach each downset.
+fn levels<B: Bits, C: Count>(poset: &Poset) -> Result<(C, u128), Stop> {
+    let n = poset.len();
+    let masks: Vec<B> = masks(poset);
+    let mut level: Map<B, C> = Map::default();
+    level.insert(B::empty(n), C::unit());
+    let mut downsets: u128 = 1;
+    for _ in 0..n {
+        let mut next: Map<B, C> = Map::default();
+        for (d, c) in &level {
+            for (x, mask) in masks.iter().enumerate() {
+                if d.contains(x) || !mask.is_subset(d) {
+                    continue;
+                }
+                let mut e = d.clone();
+                e.insert(x);
+                let full = next.len() >= LEVEL_LIMIT;
+                match next.get_mut(&e) {
+                    Some(total) => {
+                        if !total.add(c) {
+                            return Err(Stop::Overflow);
+                        }
+                    }
+                    None if full => return Err(Stop::TooWide),
+                    None => {
+                        next.insert(e, c.clone());
+                    }
+                }
+            }
+        }
+        downsets += next.len() as u128;
+        level = next;
+    }
+    let total = level.into_values().next().unwrap_or_else(C::unit);
+    Ok((total, downsets))
+}
+
+/// `n choose k`.
+pub fn binomial(n: u64, k: u64) -> BigUint {
+    let k = k.min(n - k.min(n));
+    let mut out = BigUint::one();
+    for i in 0..k {
+        out *= n - i;
+        out /= i + 1;
+    }
+    out
+}
+
+/// The number of ways to complete each downset to a full sequence, memoised:
+/// what `--skip` needs to jump over whole subtrees of the assembly tree.
+pub struct Completions<B: Bits> {
+    masks: Vec<B>,
+    full: usize,
+    memo: Map<B, BigUint>,
+}
+
+impl<B: Bits> Completions<B> {
+    pub fn new(poset: &Poset) -> Completions<B> {
+        Completions {
+            masks: masks(poset),
+            full: poset.len(),
+            memo: Map::default(),
+        }
+    }
+
+    /// Linear extensions of the elements not in `placed` (a downset of `size`).
+    pub fn from(&mut self, placed: &B, size: usize) -> BigUint {
+        if size == self.full {
+            return BigUint::one();
+        }
+        if let Some(c) = self.memo.get(placed) {
+            return c.clone();
+        }
+        let mut total = BigUint::zero();
+        for x in 0..self.masks.len() {
+            if placed.contains(x) || !self.masks[x].is_subset(placed) {
+                continue;
+            }
+            let mut next = placed.clone();
+            next.insert(x);
+            total += self.from(&next, size + 1);
+        }
+        self.memo.insert(placed.clone(), total.clone());
+        total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn binomials() {
+        assert_eq!(binomial(9, 4), BigUint::from(126u32));
+        assert_eq!(binomial(5, 0), BigUint::one());
+        assert_eq!(binomial(0, 0), BigUint::one());
+    }
+
+    #[test]
+    fn antichain_and_chain() {
+        let antichain = count(&Poset::new(7, &[])).unwrap();
+        assert_eq!(antichain.sequences, BigUint::from(5040u32));
+        assert_eq!(antichain.downsets, BigUint::from(128u32));
+        let chain = count(&Poset::new(
+            7,
+            &(0..6).map(|i| (i, i + 1)).collect::<Vec<_>>(),
+        ))
+        .unwrap();
+        assert_eq!(chain.sequences, BigUint::one());
+        assert_eq!(chain.downsets, BigUint::from(8u32));
+    }
+
+    #[test]
+    fn forty_independent_parts_count_forty_factorial() {
+        let c = count(&Poset::new(40, &[])).unwrap();
+        let factorial: BigUint = (1..=40u32).map(BigUint::from).product();
+        assert_eq!(c.sequences, factorial);
+    }
+}

@@ -1,0 +1,186 @@
+//! Every feasible sequence, streamed in lexicographic order of the taught
+//! index (the order of the thesis' Appendix A: sequence 1 is the taught
+//! order), in memory linear in the number of parts.
+
+use super::count::Completions;
+use super::poset::{Bits, Poset, masks};
+use num_bigint::BigUint;
+
+/// A depth-first walk of the feasible assembly tree, smallest index first.
+pub struct Extensions<B: Bits> {
+    masks: Vec<B>,
+    placed: B,
+    order: Vec<usize>,
+    /// At each depth, the smallest element still to try there.
+    next: Vec<usize>,
+    /// The sequence in `order` has not been returned yet.
+    pending: bool,
+    done: bool,
+}
+
+impl<B: Bits> Extensions<B> {
+    /// All sequences, from the first.
+    pub fn new(poset: &Poset) -> Extensions<B> {
+        let n = poset.len();
+        let mut walk = Extensions {
+            masks: masks(poset),
+            placed: B::empty(n),
+            order: Vec::with_capacity(n),
+            next: vec![0; n + 1],
+            pending: false,
+            done: false,
+        };
+        walk.descend();
+        walk
+    }
+
+    /// The sequences from the `skip`-th (0-based) on, reached without walking
+    /// the ones before: whole subtrees are jumped by counting their leaves.
+    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Extensions<B> {
+        let n = poset.len();
+        let mut walk = Extensions {
+            masks: masks(poset),
+            placed: B::empty(n),
+            order: Vec::with_capacity(n),
+            next: vec![0; n + 1],
+            pending: false,
+            done: false,
+        };
+        let mut completions = Completions::<B>::new(poset);
+        let mut left = skip.clone();
+        'depth: while walk.order.len() < n {
+            let depth = walk.order.len();
+            for x in 0..n {
+                if !walk.available(x) {
+                    continue;
+                }
+                walk.placed.insert(x);
+                let below = completions.from(&walk.placed, depth + 1);
+                if left < below {
+                    walk.order.push(x);
+                    walk.next[depth] = x + 1;
+                    walk.next[depth + 1] = 0;
+                    continue 'depth;
+                }
+                walk.placed.remove(x);
+                left -= below;
+            }
+            // `skip` is beyond the last sequence.
+            walk.done = true;
+            return walk;
+        }
+        walk.pending = true;
+        walk
+    }
+
+    fn available(&self, x: usize) -> bool {
+        !self.placed.contains(x) && self.masks[x].is_subset(&self.placed)
+    }
+
+    /// Extend the current prefix with the smallest choices until it is full,
+    /// backtracking where a prefix cannot be extended.
+    fn descend(&mut self) {
+        let n = self.masks.len();
+        loop {
+            let depth = self.order.len();
+            if depth == n {
+                self.pending = true;
+                return;
+            }
+            match (self.next[depth]..n).find(|&x| self.available(x)) {
+                Some(x) => {
+                    self.order.push(x);
+                    self.placed.insert(x);
+                    self.next[depth] = x + 1;
+                    self.next[depth + 1] = 0;
+                }
+                None => {
+                    // Nothing left to try here: back up one level.
+                    let Some(x) = self.order.pop() else {
+                        self.done = true;
+                        return;
+                    };
+                    self.placed.remove(x);
+                }
+            }
+        }
+    }
+
+    /// The next sequence, as taught indices; `None` after the last.
+    pub fn next_sequence(&mut self) -> Option<&[usize]> {
+        if self.done {
+            return None;
+        }
+        if !self.pending {
+            // Leave the sequence returned last, then find the next leaf.
+            let Some(x) = self.order.pop() else {
+                // The empty order has one sequence, the empty one, returned.
+                self.done = true;
+                return None;
+            };
+            self.placed.remove(x);
+            self.descend();
+            if self.done {
+                return None;
+            }
+        }
+        self.pending = false;
+        Some(&self.order)
+    }
+
+    /// How many sequences remain, walking them (the counted-only path).
+    pub fn count_remaining(&mut self) -> u64 {
+        let mut n = 0;
+        while self.next_sequence().is_some() {
+            n += 1;
+        }
+        n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn all(poset: &Poset) -> Vec<Vec<usize>> {
+        let mut walk = Extensions::<u128>::new(poset);
+        let mut out = Vec::new();
+        while let Some(s) = walk.next_sequence() {
+            out.push(s.to_vec());
+        }
+        out
+    }
+
+    #[test]
+    fn sample4_has_five_sequences_in_lexicographic_order() {
+        // P1 → P3, P2 → P3, P2 → P4 (0-based).
+        let poset = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
+        assert_eq!(
+            all(&poset),
+            vec![
+                vec![0, 1, 2, 3],
+                vec![0, 1, 3, 2],
+                vec![1, 0, 2, 3],
+                vec![1, 0, 3, 2],
+                vec![1, 3, 0, 2],
+            ]
+        );
+    }
+
+    #[test]
+    fn starting_at_skips_exactly() {
+        let poset = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
+        let every = all(&poset);
+        for k in 0..6u32 {
+            let mut walk = Extensions::<u128>::starting_at(&poset, &BigUint::from(k));
+            let rest: Vec<Vec<usize>> =
+                std::iter::from_fn(|| walk.next_sequence().map(<[usize]>::to_vec)).collect();
+            assert_eq!(rest, every[(k as usize).min(5)..].to_vec(), "skip {k}");
+        }
+    }
+
+    #[test]
+    fn the_empty_order_has_one_empty_sequence() {
+        assert_eq!(all(&Poset::new(0, &[])), vec![Vec::<usize>::new()]);
+    }
+}

@@ -1,0 +1,51 @@
+//! Planning diagnostics (`asmc::E04xx`).
+
+use crate::syntax::Span;
+use miette::Diagnostic;
+use thiserror::Error;
+
+#[derive(Clone, Debug, Diagnostic, Error, PartialEq)]
+pub enum PlanError {
+    #[error("the taught order is not feasible: `{earlier}` is in the way of `{later}`")]
+    #[diagnostic(code(asmc::E0401))]
+    TaughtOrderInfeasible {
+        earlier: String,
+        later: String,
+        #[label("`{later}` cannot reach its pose along {along}: `{earlier}` is placed already")]
+        span: Span,
+        along: String,
+        #[help]
+        help: String,
+    },
+
+    #[error("interlocked parts: {cycle}")]
+    #[diagnostic(
+        code(asmc::E0402),
+        help(
+            "each part blocks the other's insertion, so neither can go first; change an insertion direction (`along`) or split a part"
+        )
+    )]
+    Interlocked {
+        cycle: String,
+        #[label("placed here")]
+        span: Span,
+        #[label("and here")]
+        other: Span,
+    },
+
+    #[error(
+        "counting the sequences would not finish: a group of {parts} connected parts has more than {limit} partial assemblies of one size"
+    )]
+    #[diagnostic(
+        code(asmc::E0403),
+        help(
+            "the precedence order is too loose to count exactly; enumerate a window with `--limit`"
+        )
+    )]
+    TooManyDownsets {
+        parts: usize,
+        limit: usize,
+        #[label("in this program")]
+        span: Span,
+    },
+}

@@ -1,0 +1,156 @@
+//! Phase 4: sequence planning (thesis chapter 5).
+//!
+//! From the taught order and the geometry: the intersection matrix IM and the
+//! precedence constraint matrix CM (Algorithm 5.2), the constraint graph, the
+//! exact number of feasible sequences (counted over the downset lattice), and
+//! the sequences themselves, streamed in lexicographic order of the taught
+//! index (the order of the thesis' Appendix A).
+
+pub mod count;
+pub mod enumerate;
+pub mod error;
+pub mod graph;
+pub mod matrices;
+pub mod poset;
+pub mod report;
+
+pub use error::PlanError;
+pub use matrices::Matrices;
+pub use poset::Poset;
+
+use crate::geom::{Scene, query};
+use crate::sema::model::{Model, OpKind, PartId, Support};
+use crate::syntax::Span;
+use count::Counts;
+
+/// The plan of a checked program.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// Part names in the taught order.
+    pub parts: Vec<String>,
+    pub table: String,
+    pub matrices: Matrices,
+    /// The precedence order on parts (0-based taught indices).
+    pub poset: Poset,
+    pub counts: Counts,
+}
+
+impl Plan {
+    /// The constraints `(before, after)` as names, the table included.
+    pub fn constraints(&self) -> Vec<(&str, &str)> {
+        self.matrices
+            .direct_constraints()
+            .into_iter()
+            .map(|(i, j)| (self.name(i), self.name(j)))
+            .collect()
+    }
+
+    /// The name of row `i` of the matrices: 0 is the table.
+    pub fn name(&self, i: usize) -> &str {
+        if i == 0 {
+            &self.table
+        } else {
+            &self.parts[i - 1]
+        }
+    }
+
+    /// A sequence in the thesis' notation: `Table => Splate1 => …`.
+    pub fn sequence_text(&self, order: &[usize]) -> String {
+        std::iter::once(self.table.as_str())
+            .chain(order.iter().map(|&i| self.parts[i].as_str()))
+            .collect::<Vec<_>>()
+            .join(" => ")
+    }
+}
+
+/// Plan a checked program whose scene is built.
+pub fn plan(model: &Model, scene: &Scene) -> Result<Plan, Vec<PlanError>> {
+    let n = model.parts.len();
+    // The thesis' IM has a table row of −1 (deduced) where several parts
+    // stand on the table (Fig. 5.3, 6.5) and −9 (never applies) where the
+    // assembly stands on one base part (Fig. 6.10).
+    let on_table = model
+        .program
+        .tasks
+        .iter()
+        .filter(|t| {
+            t.ops.iter().any(|op| {
+                matches!(&op.kind, OpKind::Place { supports, .. } if supports.contains(&Support::Table))
+            })
+        })
+        .count();
+    let matrices = Matrices::deduce(n, on_table > 1, |i, j| {
+        scene.footprints_overlap(PartId(i), PartId(j))
+    });
+    let constraints: Vec<(usize, usize)> = matrices
+        .direct_constraints()
+        .into_iter()
+        .filter(|&(i, _)| i > 0)
+        .map(|(i, j)| (i - 1, j - 1))
+        .collect();
+    let errors = check_directions(model, scene, &constraints);
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let poset = Poset::new(n, &constraints);
+    let counts = count::count(&poset).map_err(|count::TooWide(parts)| {
+        vec![PlanError::TooManyDownsets {
+            parts,
+            limit: count::LEVEL_LIMIT,
+            span: model.program.span,
+        }]
+    })?;
+    Ok(Plan {
+        parts: model.parts.iter().map(|p| p.name.clone()).collect(),
+        table: model.table.name.clone(),
+        matrices,
+        poset,
+        counts,
+    })
+}
+
+/// The place of part `i`: its span and insertion direction.
+fn place_of(model: &Model, i: usize) -> (Span, crate::sema::model::Axis) {
+    model.program.tasks[i]
+        .ops
+        .iter()
+        .find_map(|op| match &op.kind {
+            OpKind::Place { along, .. } => Some((op.span, *along)),
+            _ => None,
+        })
+        .unwrap_or((model.program.tasks[i].span, crate::sema::model::Axis::NEG_Z))
+}
+
+/// A constraint says the earlier part goes first; the geometry must agree:
+/// the earlier part must not be in the way of the later one's insertion.
+fn check_directions(
+    model: &Model,
+    scene: &Scene,
+    constraints: &[(usize, usize)],
+) -> Vec<PlanError> {
+    let mut errors = Vec::new();
+    for &(i, j) in constraints {
+        let (span_j, along_j) = place_of(model, j);
+        if !query::blocks_insertion(&scene.parts[i], &scene.parts[j], along_j) {
+            continue;
+        }
+        let (span_i, along_i) = place_of(model, i);
+        let (a, b) = (&model.parts[i].name, &model.parts[j].name);
+        if query::blocks_insertion(&scene.parts[j], &scene.parts[i], along_i) {
+            errors.push(PlanError::Interlocked {
+                cycle: format!("`{a}` blocks `{b}` and `{b}` blocks `{a}`"),
+                span: span_i,
+                other: span_j,
+            });
+        } else {
+            errors.push(PlanError::TaughtOrderInfeasible {
+                earlier: a.clone(),
+                later: b.clone(),
+                span: span_j,
+                along: along_j.to_string(),
+                help: format!("teach `{b}` before `{a}`: the part below goes first"),
+            });
+        }
+    }
+    errors
+}

@@ -1,0 +1,88 @@
+//! The plan as text in the thesis' layout, and as JSON.
+
+use super::Plan;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// A matrix as the thesis prints it: a header of names, one row per name.
+pub fn matrix_text(plan: &Plan, title: &str, m: &[Vec<i8>]) -> String {
+    let names: Vec<&str> = (0..m.len()).map(|i| plan.name(i)).collect();
+    let width = names
+        .iter()
+        .map(|n| n.len())
+        .max()
+        .unwrap_or(0)
+        .max(title.len())
+        .max(3);
+    let mut out = String::new();
+    write!(out, "{title:<width$}").ok();
+    for n in &names {
+        write!(out, " {n:>width$}").ok();
+    }
+    out.push('\n');
+    for (i, row) in m.iter().enumerate() {
+        write!(out, "{:<width$}", names[i]).ok();
+        for v in row {
+            write!(out, " {v:>width$}").ok();
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The report of `asmc plan`: IM, CM, the constraint graph, the figures.
+pub fn text(plan: &Plan) -> String {
+    let mut out = String::new();
+    out.push_str(&matrix_text(plan, "IM", &plan.matrices.im));
+    out.push('\n');
+    out.push_str(&matrix_text(plan, "CM", &plan.matrices.cm));
+    out.push('\n');
+    out.push_str("Constraint graph:\n");
+    for (a, b) in plan.constraints() {
+        writeln!(out, "  {a} -> {b}").ok();
+    }
+    writeln!(
+        out,
+        "\nGeometric checks: {}",
+        plan.matrices.geometric_checks
+    )
+    .ok();
+    writeln!(out, "Feasible sequences: {}", plan.counts.sequences).ok();
+    out
+}
+
+/// One line of the sequence list: `SeqNo : 1 Table => Splate1 => …`.
+pub fn sequence_line(plan: &Plan, number: &str, order: &[usize]) -> String {
+    format!("SeqNo : {number} {}", plan.sequence_text(order))
+}
+
+/// The plan for tools.
+#[derive(Debug, Serialize)]
+pub struct JsonPlan<'a> {
+    pub parts: &'a [String],
+    pub table: &'a str,
+    pub im: &'a [Vec<i8>],
+    pub cm: &'a [Vec<i8>],
+    pub geometric_checks: usize,
+    /// A decimal string: counts outgrow every fixed-width integer.
+    pub feasible_sequences: String,
+    pub downsets: String,
+    pub constraints: Vec<[&'a str; 2]>,
+}
+
+pub fn json(plan: &Plan) -> JsonPlan<'_> {
+    JsonPlan {
+        parts: &plan.parts,
+        table: &plan.table,
+        im: &plan.matrices.im,
+        cm: &plan.matrices.cm,
+        geometric_checks: plan.matrices.geometric_checks,
+        feasible_sequences: plan.counts.sequences.to_string(),
+        downsets: plan.counts.downsets.to_string(),
+        constraints: plan
+            .constraints()
+            .into_iter()
+            .map(|(a, b)| [a, b])
+            .collect(),
+    }
+}
