@@ -13,6 +13,7 @@ pub mod graph;
 pub mod matrices;
 pub mod poset;
 pub mod report;
+pub mod sop;
 
 pub use error::PlanError;
 pub use matrices::Matrices;

@@ -1,0 +1,212 @@
+//! The planner on the thesis' examples: every figure the thesis gives.
+
+use asmc::diagnostics::SourceFile;
+use asmc::plan::enumerate::Extensions;
+use asmc::plan::{Plan, Poset};
+use num_bigint::BigUint;
+
+fn plan(name: &str) -> Plan {
+    let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("example is readable");
+    match asmc::plan(&SourceFile::new(path, text)) {
+        Ok((_, plan, warnings)) => {
+            assert!(warnings.is_empty(), "{name}: warnings");
+            plan
+        }
+        Err(d) => panic!("{name}: {} diagnostics", d.len()),
+    }
+}
+
+fn sequences(plan: &Plan) -> Vec<String> {
+    let mut walk = Extensions::<u128>::new(&plan.poset);
+    let mut out = Vec::new();
+    while let Some(order) = walk.next_sequence() {
+        out.push(format!(
+            "SeqNo : {} {}",
+            out.len() + 1,
+            plan.sequence_text(order)
+        ));
+    }
+    out
+}
+
+#[test]
+fn sample4_matches_figure_5_3() {
+    let p = plan("sample4");
+    assert_eq!(
+        p.matrices.im,
+        vec![
+            vec![-9, -1, -1, -1, -1],
+            vec![-9, -9, 0, 1, 0],
+            vec![-9, -9, -9, 1, 1],
+            vec![-9, -9, -9, -9, 0],
+            vec![-9, -9, -9, -9, -9],
+        ]
+    );
+    assert_eq!(
+        p.matrices.cm,
+        vec![
+            vec![-9, 3, 3, 2, 2],
+            vec![-9, -9, 0, 3, 0],
+            vec![-9, -9, -9, 3, 3],
+            vec![-9, -9, -9, -9, 0],
+            vec![-9, -9, -9, -9, -9],
+        ]
+    );
+    assert_eq!(p.matrices.geometric_checks, 6);
+    assert_eq!(p.counts.sequences, BigUint::from(5u32));
+    assert_eq!(
+        p.constraints(),
+        vec![
+            ("Table", "P1"),
+            ("Table", "P2"),
+            ("P1", "P3"),
+            ("P2", "P3"),
+            ("P2", "P4")
+        ]
+    );
+}
+
+#[test]
+fn random8_matches_figure_6_5() {
+    let p = plan("random8");
+    let im: Vec<Vec<i8>> = vec![
+        vec![-9, -1, -1, -1, -1, -1, -1, -1, -1],
+        vec![-9, -9, 0, 0, 0, 0, 0, 1, -1],
+        vec![-9, -9, -9, 0, 0, 0, 1, -1, -1],
+        vec![-9, -9, -9, -9, 0, 1, -1, -1, -1],
+        vec![-9, -9, -9, -9, -9, 1, -1, -1, -1],
+        vec![-9, -9, -9, -9, -9, -9, 1, -1, -1],
+        vec![-9, -9, -9, -9, -9, -9, -9, 1, -1],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, 1],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9],
+    ];
+    let cm: Vec<Vec<i8>> = vec![
+        vec![-9, 3, 3, 3, 3, 2, 2, 2, 2],
+        vec![-9, -9, 0, 0, 0, 0, 0, 3, 2],
+        vec![-9, -9, -9, 0, 0, 0, 3, 2, 2],
+        vec![-9, -9, -9, -9, 0, 3, 2, 2, 2],
+        vec![-9, -9, -9, -9, -9, 3, 2, 2, 2],
+        vec![-9, -9, -9, -9, -9, -9, 3, 2, 2],
+        vec![-9, -9, -9, -9, -9, -9, -9, 3, 2],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, 3],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9],
+    ];
+    assert_eq!(p.matrices.im, im);
+    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(p.matrices.geometric_checks, 16);
+    assert_eq!(p.counts.sequences, BigUint::from(48u32));
+}
+
+#[test]
+fn best7_is_one_sequence_after_six_checks() {
+    // The thesis reports 7 checks for its best case; Algorithm 5.2 as stated
+    // checks only the n − 1 = 6 neighbouring pairs of a chain, deducing every
+    // other pair (the thesis' 7 likely counts the table–P1 relation too).
+    let p = plan("best7");
+    assert_eq!(p.matrices.geometric_checks, 6);
+    assert_eq!(p.counts.sequences, BigUint::from(1u32));
+    assert_eq!(sequences(&p).len(), 1);
+}
+
+#[test]
+fn worst7_is_every_order_after_twenty_one_checks() {
+    let p = plan("worst7");
+    assert_eq!(p.matrices.geometric_checks, 21);
+    assert_eq!(p.counts.sequences, BigUint::from(5040u32));
+    assert_eq!(sequences(&p).len(), 5040);
+}
+
+#[test]
+fn pendulum_matches_figure_6_10() {
+    let p = plan("pendulum");
+    let im: Vec<Vec<i8>> = vec![
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, -9],
+        vec![-9, -9, 1, 1, 1, 1, 1, -1, -1, -1],
+        vec![-9, -9, -9, 0, 0, 0, 0, 1, 0, -1],
+        vec![-9, -9, -9, -9, 0, 0, 0, 1, 0, -1],
+        vec![-9, -9, -9, -9, -9, 0, 0, 0, 0, 1],
+        vec![-9, -9, -9, -9, -9, -9, 0, 0, 0, 1],
+        vec![-9, -9, -9, -9, -9, -9, -9, 0, 1, -1],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, 0, 1],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, 1],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, -9],
+    ];
+    let cm: Vec<Vec<i8>> = vec![
+        vec![-9, 3, 2, 2, 2, 2, 2, 2, 2, 2],
+        vec![-9, -9, 3, 3, 3, 3, 3, 2, 2, 2],
+        vec![-9, -9, -9, 0, 0, 0, 0, 3, 0, 2],
+        vec![-9, -9, -9, -9, 0, 0, 0, 3, 0, 2],
+        vec![-9, -9, -9, -9, -9, 0, 0, 0, 0, 3],
+        vec![-9, -9, -9, -9, -9, -9, 0, 0, 0, 3],
+        vec![-9, -9, -9, -9, -9, -9, -9, 0, 3, 2],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, 0, 3],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, 3],
+        vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, -9],
+    ];
+    assert_eq!(p.matrices.im, im);
+    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(p.matrices.geometric_checks, 30);
+    assert_eq!(p.counts.sequences, BigUint::from(840u32));
+}
+
+#[test]
+fn pendulum_sequences_match_appendix_a2() {
+    let p = plan("pendulum");
+    let all = sequences(&p);
+    assert_eq!(all.len(), 840);
+    let path = format!(
+        "{}/tests/data/pendulum_appendix_a2.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let appendix = std::fs::read_to_string(path).expect("the appendix is readable");
+    let lines: Vec<&str> = appendix.lines().collect();
+    assert_eq!(lines.len(), 41, "SeqNo 1–20 and 820–840");
+    assert_eq!(&all[..20], &lines[..20]);
+    assert_eq!(&all[819..], &lines[20..]);
+}
+
+#[test]
+fn skipping_lands_on_the_same_sequences_as_walking() {
+    let p = plan("pendulum");
+    let all = sequences(&p);
+    for k in [0u32, 1, 19, 500, 819, 839, 840] {
+        let mut walk = Extensions::<u128>::starting_at(&p.poset, &BigUint::from(k));
+        let first = walk.next_sequence().map(|o| p.sequence_text(o));
+        let expected = all
+            .get(k as usize)
+            .map(|l| l.splitn(4, ' ').nth(3).unwrap_or("").to_string());
+        assert_eq!(first, expected, "skip {k}");
+    }
+}
+
+#[test]
+fn the_thesis_larger_first_order_is_feasible() {
+    // §6.2.4: Table ⇒ Splate1 ⇒ Shaft ⇒ Lever ⇒ Spacer1 ⇒ Spacer2 ⇒ Spiece ⇒ Spacer3 ⇒ Spacer4 ⇒ Splate2.
+    let p = plan("pendulum");
+    let names = [
+        "Splate1", "Shaft", "Lever", "Spacer1", "Spacer2", "Spiece", "Spacer3", "Spacer4",
+        "Splate2",
+    ];
+    let order: Vec<usize> = names
+        .iter()
+        .map(|n| p.parts.iter().position(|q| q == n).expect("a part"))
+        .collect();
+    assert!(p.poset.is_linear_extension(&order));
+    assert!(
+        sequences(&p)
+            .iter()
+            .any(|l| l.ends_with(&p.sequence_text(&order)))
+    );
+}
+
+#[test]
+fn counting_combines_independent_groups_by_a_multinomial() {
+    // Two chains of 3 and an isolated part: 7! / (3! 3! 1!) = 140 orders.
+    let poset = Poset::new(7, &[(0, 1), (1, 2), (3, 4), (4, 5)]);
+    let counts = asmc::plan::count::count(&poset).expect("small");
+    assert_eq!(counts.sequences, BigUint::from(140u32));
+    assert_eq!(counts.downsets, BigUint::from(4u32 * 4 * 2));
+    let mut walk = Extensions::<u128>::new(&poset);
+    assert_eq!(walk.count_remaining(), 140);
+}
