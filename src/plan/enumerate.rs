@@ -3,33 +3,58 @@
 //! order), in memory linear in the number of parts.
 
 use super::count::Completions;
-use super::poset::{Bits, Poset, masks};
+use super::poset::{Bits, Poset, masks, successors};
 use num_bigint::BigUint;
 
 /// A depth-first walk of the feasible assembly tree, smallest index first.
+///
+/// At each depth it keeps the set of parts available there (all their
+/// predecessors placed) and the subset not tried yet; placing a part updates
+/// availability through its successors only, so most steps cost O(1).
 pub struct Extensions<B: Bits> {
     masks: Vec<B>,
+    succs: Vec<Vec<usize>>,
     placed: B,
     order: Vec<usize>,
-    /// At each depth, the smallest element still to try there.
-    next: Vec<usize>,
+    /// `avail[d]`: the parts available after `order[..d]`.
+    avail: Vec<B>,
+    /// `untried[d]`: the parts of `avail[d]` not tried at depth `d` yet.
+    untried: Vec<B>,
     /// The sequence in `order` has not been returned yet.
     pending: bool,
     done: bool,
 }
 
 impl<B: Bits> Extensions<B> {
-    /// All sequences, from the first.
-    pub fn new(poset: &Poset) -> Extensions<B> {
+    fn start(poset: &Poset) -> Extensions<B> {
         let n = poset.len();
-        let mut walk = Extensions {
-            masks: masks(poset),
-            placed: B::empty(n),
+        let masks: Vec<B> = masks(poset);
+        let empty = B::empty(n);
+        let mut first = B::empty(n);
+        for (x, m) in masks.iter().enumerate() {
+            if m.is_subset(&empty) {
+                first.insert(x);
+            }
+        }
+        let mut avail = vec![B::empty(n); n + 1];
+        let mut untried = vec![B::empty(n); n + 1];
+        avail[0] = first.clone();
+        untried[0] = first;
+        Extensions {
+            masks,
+            succs: successors(poset),
+            placed: empty,
             order: Vec::with_capacity(n),
-            next: vec![0; n + 1],
+            avail,
+            untried,
             pending: false,
             done: false,
-        };
+        }
+    }
+
+    /// All sequences, from the first.
+    pub fn new(poset: &Poset) -> Extensions<B> {
+        let mut walk = Extensions::<B>::start(poset);
         walk.descend();
         walk
     }
@@ -38,47 +63,48 @@ impl<B: Bits> Extensions<B> {
     /// the ones before: whole subtrees are jumped by counting their leaves.
     pub fn starting_at(poset: &Poset, skip: &BigUint) -> Extensions<B> {
         let n = poset.len();
-        let mut walk = Extensions {
-            masks: masks(poset),
-            placed: B::empty(n),
-            order: Vec::with_capacity(n),
-            next: vec![0; n + 1],
-            pending: false,
-            done: false,
-        };
+        let mut walk = Extensions::<B>::start(poset);
         let mut completions = Completions::<B>::new(poset);
         let mut left = skip.clone();
-        'depth: while walk.order.len() < n {
+        while walk.order.len() < n {
             let depth = walk.order.len();
-            for x in 0..n {
-                if !walk.available(x) {
-                    continue;
-                }
-                walk.placed.insert(x);
-                let below = completions.from(&walk.placed, depth + 1);
-                if left < below {
-                    walk.order.push(x);
-                    walk.next[depth] = x + 1;
-                    walk.next[depth + 1] = 0;
-                    continue 'depth;
-                }
-                walk.placed.remove(x);
+            let Some(x) = walk.untried[depth].lowest() else {
+                // `skip` is beyond the last sequence.
+                walk.done = true;
+                return walk;
+            };
+            walk.untried[depth].remove(x);
+            walk.placed.insert(x);
+            let below = completions.from(&walk.placed, depth + 1);
+            walk.placed.remove(x);
+            if left < below {
+                walk.place(x);
+            } else {
                 left -= below;
             }
-            // `skip` is beyond the last sequence.
-            walk.done = true;
-            return walk;
         }
         walk.pending = true;
         walk
     }
 
-    fn available(&self, x: usize) -> bool {
-        !self.placed.contains(x) && self.masks[x].is_subset(&self.placed)
+    /// Append `x` (available, already removed from the untried set).
+    fn place(&mut self, x: usize) {
+        let depth = self.order.len();
+        self.order.push(x);
+        self.placed.insert(x);
+        let mut next = self.avail[depth].clone();
+        next.remove(x);
+        for &y in &self.succs[x] {
+            if !self.placed.contains(y) && self.masks[y].is_subset(&self.placed) {
+                next.insert(y);
+            }
+        }
+        self.untried[depth + 1] = next.clone();
+        self.avail[depth + 1] = next;
     }
 
     /// Extend the current prefix with the smallest choices until it is full,
-    /// backtracking where a prefix cannot be extended.
+    /// backtracking where nothing is left to try.
     fn descend(&mut self) {
         let n = self.masks.len();
         loop {
@@ -87,15 +113,12 @@ impl<B: Bits> Extensions<B> {
                 self.pending = true;
                 return;
             }
-            match (self.next[depth]..n).find(|&x| self.available(x)) {
+            match self.untried[depth].lowest() {
                 Some(x) => {
-                    self.order.push(x);
-                    self.placed.insert(x);
-                    self.next[depth] = x + 1;
-                    self.next[depth + 1] = 0;
+                    self.untried[depth].remove(x);
+                    self.place(x);
                 }
                 None => {
-                    // Nothing left to try here: back up one level.
                     let Some(x) = self.order.pop() else {
                         self.done = true;
                         return;

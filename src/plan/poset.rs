@@ -95,6 +95,8 @@ pub trait Bits: Clone + Eq + Hash {
     fn contains(&self, i: usize) -> bool;
     /// Whether every element of `self` is in `other`.
     fn is_subset(&self, other: &Self) -> bool;
+    /// The smallest element, if any.
+    fn lowest(&self) -> Option<usize>;
 }
 
 impl Bits for u128 {
@@ -112,6 +114,9 @@ impl Bits for u128 {
     }
     fn is_subset(&self, other: &u128) -> bool {
         self & !other == 0
+    }
+    fn lowest(&self) -> Option<usize> {
+        (*self != 0).then(|| self.trailing_zeros() as usize)
     }
 }
 
@@ -135,6 +140,24 @@ impl Bits for Wide {
     fn is_subset(&self, other: &Wide) -> bool {
         self.0.iter().zip(other.0.iter()).all(|(a, b)| a & !b == 0)
     }
+    fn lowest(&self) -> Option<usize> {
+        self.0
+            .iter()
+            .enumerate()
+            .find(|(_, w)| **w != 0)
+            .map(|(i, w)| i * 64 + w.trailing_zeros() as usize)
+    }
+}
+
+/// The direct successors of each element.
+pub fn successors(poset: &Poset) -> Vec<Vec<usize>> {
+    let mut succs = vec![Vec::new(); poset.len()];
+    for (x, preds) in poset.preds.iter().enumerate() {
+        for &p in preds {
+            succs[p].push(x);
+        }
+    }
+    succs
 }
 
 /// The predecessor set of each element, as bits.
