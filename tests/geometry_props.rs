@@ -41,7 +41,10 @@ proptest! {
 
     #[test]
     fn footprints_overlap_iff_their_rectangles_share_area(a in boxes(), b in boxes()) {
-        let expected = overlap(a, b, 0) > 0.0 && overlap(a, b, 1) > 0.0;
+        // On a 1 mm grid a real overlap is at least 1 mm²; float noise (a
+        // corner at 0.013 + 0.001 = 0.014000000000000002) is far below the
+        // area tolerance.
+        let expected = overlap(a, b, 0) * overlap(a, b, 1) > asmc::geom::region::AREA_TOLERANCE;
         prop_assert_eq!(footprints_overlap(&stack(a).footprint(), &stack(b).footprint()), expected);
     }
 
