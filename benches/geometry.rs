@@ -9,7 +9,7 @@
 
 use asmc::geom::build::{circle_segments, placed};
 use asmc::geom::{Region, Scene, Stack};
-use asmc::sema::model::{PartId, Pose};
+use asmc::sema::model::Pose;
 use std::time::Instant;
 
 /// A small deterministic generator (xorshift), so that runs compare.
@@ -97,6 +97,4 @@ fn main() {
             all.as_secs_f64() / broad.as_secs_f64()
         );
     }
-    // Keep PartId in use so the example reads like the planner's calls.
-    let _ = PartId(0);
 }

@@ -174,3 +174,75 @@ fn version_and_help() {
     let help = String::from_utf8_lossy(&out.stdout);
     assert!(help.contains("check") && help.contains("fmt"), "{help}");
 }
+
+#[test]
+fn plan_json_has_the_documented_shape() {
+    let out = asmc(&["plan", "--format", "json", "examples/sample4.asm"], None);
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(json["parts"], serde_json::json!(["P1", "P2", "P3", "P4"]));
+    assert_eq!(json["table"], "Table");
+    assert_eq!(json["geometric_checks"], 6);
+    assert_eq!(json["feasible_sequences"], "5");
+    assert_eq!(json["im"][1], serde_json::json!([-9, -9, 0, 1, 0]));
+    assert_eq!(json["cm"][0], serde_json::json!([-9, 3, 3, 2, 2]));
+    assert_eq!(
+        json["constraints"],
+        serde_json::json!([
+            ["Table", "P1"],
+            ["Table", "P2"],
+            ["P1", "P3"],
+            ["P2", "P3"],
+            ["P2", "P4"]
+        ])
+    );
+}
+
+#[test]
+fn plan_sequences_window() {
+    let out = asmc(
+        &[
+            "plan",
+            "--sequences",
+            "--skip",
+            "838",
+            "examples/pendulum.asm",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        "SeqNo : 839 Table => Splate1 => Shaft => Lever => Spacer4 => Spacer3 => Spacer1 => Spacer2 => Spiece => Splate2\n\
+         SeqNo : 840 Table => Splate1 => Shaft => Lever => Spacer4 => Spacer3 => Spacer2 => Spacer1 => Spiece => Splate2\n"
+    );
+    let out = asmc(
+        &[
+            "plan",
+            "--sequences",
+            "--limit",
+            "2",
+            "examples/sample4.asm",
+        ],
+        None,
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        "SeqNo : 1 Table => P1 => P2 => P3 => P4\nSeqNo : 2 Table => P1 => P2 => P4 => P3\n"
+    );
+    let all = asmc(&["plan", "--sequences", "examples/worst7.asm"], None);
+    assert_eq!(String::from_utf8_lossy(&all.stdout).lines().count(), 5040);
+}
+
+#[test]
+fn plan_dot_graphs() {
+    let out = asmc(&["plan", "--dot", "graph", "examples/sample4.asm"], None);
+    let dot = String::from_utf8_lossy(&out.stdout);
+    assert!(dot.starts_with("digraph CG {"), "{dot}");
+    assert_eq!(dot.matches(" -> ").count(), 5);
+    let out = asmc(&["plan", "--dot", "tree", "examples/sample4.asm"], None);
+    let dot = String::from_utf8_lossy(&out.stdout);
+    // The tree of Fig. 5.4: below the table 2 + 3 + 5 + 5 = 15 nodes
+    // (prefixes of length 1 to 4), one edge into each.
+    assert_eq!(dot.matches(" -> ").count(), 15);
+}

@@ -102,3 +102,8 @@ fn sema() {
 fn geom() {
     check_phase("geom");
 }
+
+#[test]
+fn plan() {
+    check_phase("plan");
+}

@@ -1,0 +1,4 @@
+// asmc plan
+units mm deg
+
+part P1 = box(40, 40, 20)
