@@ -17,6 +17,7 @@ workcell Cell {
     joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
     joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
     joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
+    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
   }
   gripper Grip opening 0..130 actuation 0.2 s
   stock P1 at (-420, 250, 0)
@@ -26,7 +27,7 @@ workcell Cell {
   stock P5 at (-420, 350, 0)
   stock P6 at (-320, 370, 0)
   stock P7 at (-260, 350, 0)
-  home theta1 0, a2 300, d3 0
+  home theta1 0, a2 300, d3 0, roll 0
 }
 
 program Worst7 on Cell {

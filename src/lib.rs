@@ -7,12 +7,15 @@
 //! values and diagnostics, and the binary (`src/main.rs`) decides what to show.
 
 pub mod diagnostics;
+pub mod emit;
 pub mod geom;
 pub mod io;
+pub mod kin;
 pub mod plan;
 pub mod sema;
 pub mod suggest;
 pub mod syntax;
+pub mod traj;
 
 use diagnostics::{BoxedDiagnostic, SourceFile};
 
@@ -57,27 +60,39 @@ pub fn check(file: &SourceFile) -> Checked {
     }
 }
 
+/// The checked model and scene of a file that must have a program; `purpose`
+/// says what the program is needed for, in the diagnostic when it is missing.
+fn checked_program(
+    file: &SourceFile,
+    purpose: &str,
+) -> Result<(sema::Model, geom::Scene, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    let checked = check(file);
+    match (checked.model, checked.scene) {
+        (Some(model), Some(scene)) => Ok((model, scene, checked.diagnostics)),
+        _ => {
+            let mut diagnostics = checked.diagnostics;
+            if !diagnostics::has_errors(&diagnostics) {
+                diagnostics.push(Box::new(sema::SemaError::MissingItem {
+                    what: "program",
+                    span: syntax::Span::new(0, 0),
+                    help: format!("{purpose}; add one, e.g. `program Assembly on Cell {{ … }}`"),
+                }));
+            }
+            Err(diagnostics)
+        }
+    }
+}
+
 /// Check and plan a source file. On failure, every diagnostic found; a file
 /// without a program is an error here.
 pub fn plan(
     file: &SourceFile,
 ) -> Result<(sema::Model, plan::Plan, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
-    let checked = check(file);
-    let (Some(model), Some(scene)) = (checked.model, checked.scene) else {
-        let mut diagnostics = checked.diagnostics;
-        if !diagnostics::has_errors(&diagnostics) {
-            diagnostics.push(Box::new(sema::SemaError::MissingItem {
-                what: "program",
-                span: syntax::Span::new(0, 0),
-                help: "planning orders the tasks of a `program`; add one, e.g. `program Assembly on Cell { … }`".into(),
-            }));
-        }
-        return Err(diagnostics);
-    };
+    let (model, scene, mut diagnostics) =
+        checked_program(file, "planning orders the tasks of a `program`")?;
     match plan::plan(&model, &scene) {
-        Ok(plan) => Ok((model, plan, checked.diagnostics)),
+        Ok(plan) => Ok((model, plan, diagnostics)),
         Err(errors) => {
-            let mut diagnostics = checked.diagnostics;
             diagnostics.extend(diagnostics::boxed(errors));
             Err(diagnostics)
         }
@@ -89,4 +104,23 @@ pub fn format(file: &SourceFile) -> Result<String, Vec<BoxedDiagnostic>> {
     syntax::parse(&file.text)
         .map(|ast| syntax::print(&ast))
         .map_err(diagnostics::boxed)
+}
+
+/// Check and compile a source file to a trajectory. On failure, every
+/// diagnostic found; warnings travel with the result.
+pub fn compile(
+    file: &SourceFile,
+) -> Result<(sema::Model, traj::Trajectory, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    let (model, scene, mut diagnostics) =
+        checked_program(file, "compiling lowers a `program` to joint motion")?;
+    match traj::lower(&model, &scene) {
+        Ok(compiled) => {
+            diagnostics.extend(diagnostics::boxed(compiled.warnings));
+            Ok((model, compiled.trajectory, diagnostics))
+        }
+        Err(errors) => {
+            diagnostics.extend(diagnostics::boxed(errors));
+            Err(diagnostics)
+        }
+    }
 }

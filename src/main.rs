@@ -64,6 +64,26 @@ enum Command {
         #[arg(long, value_enum)]
         dot: Option<Dot>,
     },
+    /// Compile a program to joint trajectories.
+    ///
+    /// Lowers every operation to Cartesian waypoints, solves the inverse
+    /// kinematics, times each segment rest to rest (all joints synchronized,
+    /// time-optimal under their limits) and samples the motion at `--rate`.
+    /// Writes CSV or ROS `trajectory_msgs/JointTrajectory` JSON, by the output's
+    /// extension; prints the cycle time of each task on standard error.
+    Compile {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// The output file: `.csv` or `.json` (written atomically).
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<std::path::PathBuf>,
+        /// The sampling rate, in samples per second.
+        #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+        rate: f64,
+        /// Add each joint's velocity and acceleration to the CSV.
+        #[arg(long)]
+        derivatives: bool,
+    },
     /// Print a program in canonical form.
     ///
     /// Without options, prints the canonical form on standard output.
@@ -100,6 +120,12 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Check { file, format } => check(&file, format),
         Command::Fmt { file, check, write } => fmt(&file, check, write),
+        Command::Compile {
+            file,
+            output,
+            rate,
+            derivatives,
+        } => compile(&file, output.as_deref(), rate, derivatives),
         Command::Plan {
             file,
             format,
@@ -327,4 +353,58 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> ExitCode {
+    if !(rate.is_finite() && rate > 0.0 && rate <= 100_000.0) {
+        eprintln!(
+            "error: `--rate {rate}` must be a positive number of samples per second, at most 100000"
+        );
+        return ExitCode::from(2);
+    }
+    let json = match output.and_then(|o| o.extension()).and_then(|e| e.to_str()) {
+        Some("json") => true,
+        Some("csv") | None => false,
+        Some(other) => {
+            eprintln!("error: the output must end in `.csv` or `.json`, not `.{other}`");
+            return ExitCode::from(2);
+        }
+    };
+    let file = match read(path, Format::Human) {
+        Ok(file) => file,
+        Err(code) => return code,
+    };
+    let (_, trajectory, warnings) = match asmc::compile(&file) {
+        Ok(compiled) => compiled,
+        Err(diags) => return report(&file, &diags, Format::Human),
+    };
+    if !warnings.is_empty() {
+        report(&file, &warnings, Format::Human);
+    }
+    let samples = trajectory.sample(rate);
+    let text = if json {
+        let ros = asmc::emit::trajectory::ros(&trajectory, &samples);
+        serde_json::to_string(&ros).unwrap_or_default() + "\n"
+    } else {
+        asmc::emit::trajectory::csv(&trajectory, &samples, derivatives)
+    };
+    match output {
+        Some(out) => {
+            if let Err(e) = asmc::io::write_atomic(out, text.as_bytes()) {
+                eprintln!("error: cannot write `{}`: {e}", out.display());
+                return ExitCode::FAILURE;
+            }
+        }
+        None => print!("{text}"),
+    }
+    for (task, seconds) in trajectory.task_times() {
+        eprintln!("{task:>12}  {seconds:8.3} s");
+    }
+    eprintln!(
+        "{:>12}  {:8.3} s  ({} samples at {rate} Hz)",
+        "cycle",
+        trajectory.duration(),
+        samples.len()
+    );
+    ExitCode::SUCCESS
 }

@@ -31,10 +31,10 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn check_passes_on_every_example() {
     for (name, parts, joints) in [
-        ("sample4", 4, 3),
-        ("random8", 8, 3),
-        ("best7", 7, 3),
-        ("worst7", 7, 3),
+        ("sample4", 4, 4),
+        ("random8", 8, 4),
+        ("best7", 7, 4),
+        ("worst7", 7, 4),
         ("pendulum", 9, 4),
     ] {
         let path = format!("examples/{name}.asm");

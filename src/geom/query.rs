@@ -129,29 +129,84 @@ fn convex_hull(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
 }
 
 /// A convex piece of a stack: a triangle × a z-interval.
+#[derive(Clone, Copy, Debug)]
 struct Piece {
     triangle: [[f64; 2]; 3],
     z: [f64; 2],
 }
 
-fn pieces(stack: &Stack) -> Vec<Piece> {
-    stack
-        .slabs
-        .iter()
-        .flat_map(|s| {
-            s.region.triangles().into_iter().map(move |triangle| Piece {
-                triangle,
-                z: [s.z0, s.z1],
+/// A stack cut into convex pieces once, for repeated motion queries.
+#[derive(Clone, Debug, Default)]
+pub struct Pieces {
+    pieces: Vec<Piece>,
+    bounds: Option<super::stack::Aabb>,
+}
+
+impl Pieces {
+    pub fn new(stack: &Stack) -> Pieces {
+        let pieces = stack
+            .slabs
+            .iter()
+            .flat_map(|s| {
+                s.region.triangles().into_iter().map(move |triangle| Piece {
+                    triangle,
+                    z: [s.z0, s.z1],
+                })
             })
-        })
-        .collect()
+            .collect();
+        Pieces {
+            pieces,
+            bounds: stack.bounds(),
+        }
+    }
+
+    /// The same pieces turned by `yaw` about z, then moved by `offset`.
+    pub fn placed(&self, yaw: f64, offset: [f64; 3]) -> Pieces {
+        let (s, c) = yaw.sin_cos();
+        let map = |p: [f64; 2]| {
+            [
+                c * p[0] - s * p[1] + offset[0],
+                s * p[0] + c * p[1] + offset[1],
+            ]
+        };
+        let pieces: Vec<Piece> = self
+            .pieces
+            .iter()
+            .map(|p| Piece {
+                triangle: p.triangle.map(map),
+                z: [p.z[0] + offset[2], p.z[1] + offset[2]],
+            })
+            .collect();
+        let bounds = pieces
+            .iter()
+            .fold(None, |acc: Option<super::stack::Aabb>, p| {
+                let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+                for v in p.triangle {
+                    lo = [lo[0].min(v[0]), lo[1].min(v[1]), p.z[0]];
+                    hi = [hi[0].max(v[0]), hi[1].max(v[1]), p.z[1]];
+                }
+                Some(match acc {
+                    None => super::stack::Aabb { min: lo, max: hi },
+                    Some(a) => super::stack::Aabb {
+                        min: [0, 1, 2].map(|i| a.min[i].min(lo[i])),
+                        max: [0, 1, 2].map(|i| a.max[i].max(hi[i])),
+                    },
+                })
+            });
+        Pieces { pieces, bounds }
+    }
 }
 
 /// The first fraction `t ∈ [0, 1]` of the straight motion `moving + t·motion`
 /// at which it shares volume with `fixed` (0 if it does from the start), or
 /// `None` if the whole motion is free. Touching is not contact.
 pub fn first_contact(moving: &Stack, fixed: &Stack, motion: [f64; 3]) -> Option<f64> {
-    let (Some(a), Some(b)) = (moving.bounds(), fixed.bounds()) else {
+    first_contact_pieces(&Pieces::new(moving), &Pieces::new(fixed), motion)
+}
+
+/// [`first_contact`] on solids already cut into pieces.
+pub fn first_contact_pieces(moving: &Pieces, fixed: &Pieces, motion: [f64; 3]) -> Option<f64> {
+    let (Some(a), Some(b)) = (moving.bounds, fixed.bounds) else {
         return None;
     };
     // Broad test on the box swept by the moving solid.
@@ -160,11 +215,35 @@ pub fn first_contact(moving: &Stack, fixed: &Stack, motion: [f64; 3]) -> Option<
     if (0..3).any(|i| swept_max[i] <= b.min[i] || b.max[i] <= swept_min[i]) {
         return None;
     }
-    let fixed_pieces = pieces(fixed);
+    // Each piece's box (swept, for the moving ones): only pairs whose boxes
+    // overlap need the exact test.
+    let boxed = |p: &Piece, motion: [f64; 3]| {
+        let xs = p.triangle.map(|v| v[0]);
+        let ys = p.triangle.map(|v| v[1]);
+        let lo = [
+            xs[0].min(xs[1]).min(xs[2]),
+            ys[0].min(ys[1]).min(ys[2]),
+            p.z[0],
+        ];
+        let hi = [
+            xs[0].max(xs[1]).max(xs[2]),
+            ys[0].max(ys[1]).max(ys[2]),
+            p.z[1],
+        ];
+        (
+            [0, 1, 2].map(|i| lo[i] + motion[i].min(0.0)),
+            [0, 1, 2].map(|i| hi[i] + motion[i].max(0.0)),
+        )
+    };
+    let fixed_boxes: Vec<_> = fixed.pieces.iter().map(|f| boxed(f, [0.0; 3])).collect();
     let mut first: Option<f64> = None;
-    for m in pieces(moving) {
-        for f in &fixed_pieces {
-            if let Some(t) = piece_contact(&m, f, motion)
+    for m in &moving.pieces {
+        let (lo, hi) = boxed(m, motion);
+        for (f, (flo, fhi)) in fixed.pieces.iter().zip(&fixed_boxes) {
+            if (0..3).any(|i| hi[i] <= flo[i] || fhi[i] <= lo[i]) {
+                continue;
+            }
+            if let Some(t) = piece_contact(m, f, motion)
                 && first.is_none_or(|best| t < best)
             {
                 first = Some(t);

@@ -166,6 +166,23 @@ pub struct Joint {
 pub use crate::syntax::ast::JointKind;
 
 impl Joint {
+    /// The joint's range as a user would write it: `-170..170 deg`, `0..600 mm`.
+    pub fn range_text(&self) -> String {
+        use crate::syntax::printer::number;
+        match self.kind {
+            JointKind::Revolute => format!(
+                "{}..{} deg",
+                number((self.range.0.to_degrees() * 1e6).round() / 1e6),
+                number((self.range.1.to_degrees() * 1e6).round() / 1e6)
+            ),
+            JointKind::Prismatic => format!(
+                "{}..{} mm",
+                number((self.range.0 * 1e6).round() / 1e3),
+                number((self.range.1 * 1e6).round() / 1e3)
+            ),
+        }
+    }
+
     /// The SI unit of the joint's position, for headers and messages.
     pub fn unit(&self) -> &'static str {
         match self.kind {

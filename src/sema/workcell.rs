@@ -195,7 +195,7 @@ fn check_home(
                 what: "home value",
                 joint: joint.name.clone(),
                 value: printer::quantity(&v.value),
-                range: range_text(joint),
+                range: joint.range_text(),
                 span: v.value.span,
             });
         }
@@ -217,22 +217,6 @@ fn check_home(
         .zip(default_home(&robot.joints))
         .map(|(v, d)| v.map_or(d, |(v, _)| v))
         .collect()
-}
-
-/// A joint's range as the user would write it, in SI for messages.
-pub fn range_text(joint: &Joint) -> String {
-    match joint.kind {
-        JointKind::Revolute => format!(
-            "{}..{} deg",
-            printer::number(joint.range.0.to_degrees()),
-            printer::number(joint.range.1.to_degrees())
-        ),
-        JointKind::Prismatic => format!(
-            "{}..{} mm",
-            printer::number(joint.range.0 * 1e3),
-            printer::number(joint.range.1 * 1e3)
-        ),
-    }
 }
 
 fn names(joints: &[Joint]) -> String {

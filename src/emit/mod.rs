@@ -1,0 +1,3 @@
+//! Phase 7: output files.
+
+pub mod trajectory;

@@ -1,0 +1,107 @@
+//! Kinematic diagnostics (`asmc::E03xx`, warnings `asmc::W03xx`).
+
+use crate::syntax::Span;
+use miette::Diagnostic;
+use thiserror::Error;
+
+#[derive(Clone, Debug, Diagnostic, Error, PartialEq)]
+pub enum KinError {
+    #[error("the robot cannot reach the pose of `{step}`: {why}")]
+    #[diagnostic(
+        code(asmc::E0301),
+        help(
+            "move the pose into the robot's workspace, or the robot base with `robot … at (x, y, z)`"
+        )
+    )]
+    Unreachable {
+        step: String,
+        why: String,
+        #[label("unreachable")]
+        span: Span,
+    },
+
+    #[error("`{step}` needs joint `{joint}` at {value}, outside its range {range}")]
+    #[diagnostic(code(asmc::E0302))]
+    OutOfRange {
+        step: String,
+        joint: String,
+        value: String,
+        range: String,
+        #[label("`{joint}` = {value}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{step}` passes near a singularity: joint `{joint}` is at {value}")]
+    #[diagnostic(
+        code(asmc::W0303),
+        severity(Warning),
+        help(
+            "near the robot's axis (a2 → 0) a small move of the tool needs a large turn of the base; keep poses farther from the axis"
+        )
+    )]
+    NearSingularity {
+        step: String,
+        joint: String,
+        value: String,
+        #[label("close to the axis")]
+        span: Span,
+    },
+
+    #[error("`{carried}` hits `{other}` during `{step}`")]
+    #[diagnostic(code(asmc::E0304))]
+    Collision {
+        carried: String,
+        other: String,
+        step: String,
+        #[label("`{carried}` meets `{other}` {at}")]
+        span: Span,
+        at: String,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` would arrive at yaw {reached}, not {needed}: the robot has no wrist roll")]
+    #[diagnostic(
+        code(asmc::E0305),
+        help(
+            "without a wrist roll the part turns with the arm; add a fourth joint `joint roll revolute z …`, or place it at the yaw it arrives at"
+        )
+    )]
+    NoWristRoll {
+        part: String,
+        needed: String,
+        reached: String,
+        #[label("the arm turns the part on the way")]
+        span: Span,
+    },
+
+    #[error(
+        "the gripper cannot grasp `{part}`: it is {width} mm wide, the gripper opens {opening} mm"
+    )]
+    #[diagnostic(
+        code(asmc::E0306),
+        help(
+            "use a gripper with a wider `opening`, or turn the part in its stock pose so that its narrow side faces the jaws"
+        )
+    )]
+    TooWide {
+        part: String,
+        width: String,
+        opening: String,
+        #[label("picked here")]
+        span: Span,
+    },
+
+    #[error("a top-down gripper cannot insert `{part}` upwards (along +z)")]
+    #[diagnostic(
+        code(asmc::E0307),
+        help("insert along -z (the default), or along ±x or ±y")
+    )]
+    FromBelow {
+        part: String,
+        #[label("along +z")]
+        span: Span,
+    },
+}

@@ -1,0 +1,209 @@
+//! Phase 6: trajectories. A program lowered to segments of joint motion, each
+//! rest to rest, all joints synchronized, time-optimal under the joints'
+//! limits; sampled at a controller rate.
+
+pub mod error;
+pub mod lower;
+pub mod profile;
+
+pub use error::KinError;
+pub use lower::lower;
+
+use crate::kin;
+use crate::sema::model::Robot;
+use profile::{Limits, Profile};
+
+/// How a segment moves the joints.
+#[derive(Clone, Debug)]
+pub enum Motion {
+    /// Every joint from `from` to `to` along its own profile, all of the same duration.
+    Joint { profiles: Vec<Profile> },
+    /// The tool along a straight line from `from` to `to` at a fixed yaw,
+    /// timed by a profile of the distance travelled.
+    Linear {
+        from: [f64; 3],
+        to: [f64; 3],
+        yaw: f64,
+        profile: Profile,
+    },
+    /// Standing still (the gripper closing or opening).
+    Dwell,
+}
+
+/// One segment of the trajectory.
+#[derive(Clone, Debug)]
+pub struct Segment {
+    pub motion: Motion,
+    pub from: Vec<f64>,
+    pub to: Vec<f64>,
+    pub duration: f64,
+    /// Whether the gripper is closed during the segment.
+    pub closed: bool,
+    /// The task (AT) label, or `home` for the moves to and from home.
+    pub task: String,
+    /// The operation (ERATO) and step, e.g. `pick P1: descend`.
+    pub step: String,
+}
+
+/// A compiled program.
+#[derive(Clone, Debug)]
+pub struct Trajectory {
+    pub robot: Robot,
+    pub segments: Vec<Segment>,
+}
+
+/// One sample of the trajectory.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    pub time: f64,
+    pub positions: Vec<f64>,
+    pub velocities: Vec<f64>,
+    pub accelerations: Vec<f64>,
+    pub closed: bool,
+    pub task: String,
+    pub step: String,
+}
+
+impl Trajectory {
+    pub fn duration(&self) -> f64 {
+        self.segments.iter().map(|s| s.duration).sum()
+    }
+
+    /// The cycle time of each task, in order: `(label, seconds)`.
+    pub fn task_times(&self) -> Vec<(String, f64)> {
+        let mut out: Vec<(String, f64)> = Vec::new();
+        for s in &self.segments {
+            match out.last_mut() {
+                Some((task, t)) if *task == s.task => *t += s.duration,
+                _ => out.push((s.task.clone(), s.duration)),
+            }
+        }
+        out
+    }
+
+    /// Joint values, velocities and accelerations of segment `i` at local time `t`.
+    pub fn state(&self, i: usize, t: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let s = &self.segments[i];
+        let n = s.from.len();
+        match &s.motion {
+            Motion::Dwell => (s.from.clone(), vec![0.0; n], vec![0.0; n]),
+            Motion::Joint { profiles } => {
+                let mut q = Vec::with_capacity(n);
+                let mut qd = Vec::with_capacity(n);
+                let mut qdd = Vec::with_capacity(n);
+                for (k, p) in profiles.iter().enumerate() {
+                    let (d, v, a) = p.at(t);
+                    q.push(s.from[k] + d);
+                    qd.push(v);
+                    qdd.push(a);
+                }
+                (q, qd, qdd)
+            }
+            Motion::Linear {
+                from,
+                to,
+                yaw,
+                profile,
+            } => {
+                let length = lower::distance(from, to);
+                let at = |u: f64| -> Vec<f64> {
+                    let f = if length > 0.0 {
+                        (u / length).clamp(0.0, 1.0)
+                    } else {
+                        1.0
+                    };
+                    let p = [0, 1, 2].map(|k| from[k] + f * (to[k] - from[k]));
+                    kin::inverse(
+                        &self.robot,
+                        &kin::ToolPose {
+                            position: p,
+                            yaw: *yaw,
+                        },
+                        &s.from,
+                    )
+                    .unwrap_or_else(|_| s.to.clone())
+                };
+                let (u, ud, udd) = profile.at(t);
+                // dq/du and d²q/du² by central differences along the line.
+                let h = 1e-5;
+                let (q0, qm, qp) = (at(u), at(u - h), at(u + h));
+                let dq: Vec<f64> = (0..n).map(|k| (qp[k] - qm[k]) / (2.0 * h)).collect();
+                let ddq: Vec<f64> = (0..n)
+                    .map(|k| (qp[k] - 2.0 * q0[k] + qm[k]) / (h * h))
+                    .collect();
+                let qd = (0..n).map(|k| dq[k] * ud).collect();
+                let qdd = (0..n).map(|k| ddq[k] * ud * ud + dq[k] * udd).collect();
+                (q0, qd, qdd)
+            }
+        }
+    }
+
+    /// Samples at `rate` Hz from 0 to the end, the last sample at the end
+    /// exactly; times strictly increase.
+    pub fn sample(&self, rate: f64) -> Vec<Sample> {
+        let total = self.duration();
+        let step = 1.0 / rate;
+        let count = (total / step).floor() as usize;
+        let mut times: Vec<f64> = (0..=count).map(|i| i as f64 * step).collect();
+        if times.last().is_none_or(|&t| total - t > 1e-9) {
+            times.push(total);
+        }
+        let mut out = Vec::with_capacity(times.len());
+        let mut segment = 0;
+        let mut start = 0.0;
+        for t in times {
+            while segment + 1 < self.segments.len() && t >= start + self.segments[segment].duration
+            {
+                start += self.segments[segment].duration;
+                segment += 1;
+            }
+            let Some(s) = self.segments.get(segment) else {
+                break;
+            };
+            let (positions, velocities, accelerations) = self.state(segment, t - start);
+            out.push(Sample {
+                time: t,
+                positions,
+                velocities,
+                accelerations,
+                closed: s.closed,
+                task: s.task.clone(),
+                step: s.step.clone(),
+            });
+        }
+        out
+    }
+}
+
+/// The limits of each joint of a robot, scaled by `k`.
+pub fn joint_limits(robot: &Robot, k: f64) -> Vec<Limits> {
+    robot
+        .joints
+        .iter()
+        .map(|j| {
+            Limits {
+                v: j.vmax,
+                a: j.amax,
+                j: j.jmax,
+            }
+            .scaled(k)
+        })
+        .collect()
+}
+
+/// The synchronized, time-optimal rest-to-rest motion between joint values.
+pub fn joint_motion(from: &[f64], to: &[f64], limits: &[Limits]) -> (Motion, f64) {
+    let duration = from
+        .iter()
+        .zip(to)
+        .zip(limits)
+        .map(|((a, b), l)| profile::min_time((b - a).abs(), l))
+        .fold(0.0, f64::max);
+    let profiles = from
+        .iter()
+        .zip(to)
+        .zip(limits)
+        .map(|((a, b), l)| Profile::new(b - a, duration, l))
+        .collect();
+    (Motion::Joint { profiles }, duration)
+}
