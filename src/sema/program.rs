@@ -218,7 +218,7 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                     ..
                 } => {
                     let at_si = pose(cx.units, at, errors);
-                    let supports = check_supports(part, supports, &state, cx, errors);
+                    let supports = check_supports(part, supports, &state, &order, cx, errors);
                     match (state[part], held.as_ref().filter(|h| h.part == part)) {
                         (State::Placed { placed }, _) => errors.push(SemaError::PlacedTwice {
                             part: name.to_string(),
@@ -367,10 +367,13 @@ fn not_held(
     });
 }
 
+/// The supports of a place, as taught indices (`order` lists the parts placed
+/// so far, by declaration index).
 fn check_supports(
     part: usize,
     supports: &[ast::Ident],
     state: &[State],
+    order: &[usize],
     cx: &Context<'_>,
     errors: &mut Vec<SemaError>,
 ) -> Vec<Support> {
@@ -386,18 +389,21 @@ fn check_supports(
                 });
                 continue;
             }
-            if !matches!(state[i], State::Placed { .. }) {
-                errors.push(SemaError::SupportNotPlaced {
-                    part: cx.parts.names[part].to_string(),
-                    support: s.name.clone(),
-                    span: s.span,
-                    help: format!(
-                        "place `{}` in an earlier task, or name what `{}` really rests on",
-                        s.name, cx.parts.names[part]
-                    ),
-                });
-            }
-            Support::Part(PartId(i))
+            let Some(taught) = order.iter().position(|&p| p == i) else {
+                if !matches!(state[i], State::Placed { .. }) {
+                    errors.push(SemaError::SupportNotPlaced {
+                        part: cx.parts.names[part].to_string(),
+                        support: s.name.clone(),
+                        span: s.span,
+                        help: format!(
+                            "place `{}` in an earlier task, or name what `{}` really rests on",
+                            s.name, cx.parts.names[part]
+                        ),
+                    });
+                }
+                continue;
+            };
+            Support::Part(PartId(taught))
         } else if cx.table.is_none() {
             // No table (or no workcell), reported already: the name is likely it.
             continue;
