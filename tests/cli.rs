@@ -246,3 +246,54 @@ fn plan_dot_graphs() {
     // (prefixes of length 1 to 4), one edge into each.
     assert_eq!(dot.matches(" -> ").count(), 15);
 }
+
+#[test]
+fn compile_writes_atomically_and_nothing_on_error() {
+    let dir = scratch("compile");
+    let out = dir.join("sample4.json");
+    let o = out.to_str().expect("utf-8");
+    let run = asmc(
+        &["compile", "examples/sample4.asm", "-o", o, "--rate", "20"],
+        None,
+    );
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&out).expect("written")).expect("JSON");
+    assert_eq!(
+        json["joint_names"],
+        serde_json::json!(["theta1", "a2", "d3", "roll"])
+    );
+    assert_eq!(
+        json["points"][0]["time_from_start"],
+        serde_json::json!({"sec": 0, "nanosec": 0})
+    );
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("AT1") && stderr.contains("cycle"),
+        "{stderr}"
+    );
+
+    let bad = dir.join("bad.csv");
+    let source = std::fs::read_to_string("examples/sample4.asm")
+        .expect("readable")
+        .replace(
+            "place P1 on Table at (200, -20, 0)",
+            "place P1 on Table at (900, -20, 0)",
+        );
+    let run = asmc(
+        &["compile", "-", "-o", bad.to_str().expect("utf-8")],
+        Some(&source),
+    );
+    assert_eq!(run.status.code(), Some(1));
+    assert!(!bad.exists(), "no file after an error");
+    assert_eq!(
+        std::fs::read_dir(&dir).expect("list").count(),
+        1,
+        "no temporary left"
+    );
+}

@@ -216,14 +216,19 @@ fn declaration_order_does_not_change_the_plan() {
     // Parts are numbered by the taught order, whatever order they are declared in.
     let path = format!("{}/examples/sample4.asm", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).expect("readable");
-    let p1 = text.lines().find(|l| l.starts_with("part P1")).expect("P1").to_string();
+    let p1 = text
+        .lines()
+        .find(|l| l.starts_with("part P1"))
+        .expect("P1")
+        .to_string();
     let moved = text.replacen(&format!("{p1}\n"), "", 1).replacen(
         "part P4 = cylinder(r: 15, h: 30)\n",
         &format!("part P4 = cylinder(r: 15, h: 30)\n{p1}\n"),
         1,
     );
     assert_ne!(moved, text);
-    let (_, p, _) = asmc::plan(&SourceFile::new("moved.asm", moved)).unwrap_or_else(|d| panic!("{} diagnostics", d.len()));
+    let (_, p, _) = asmc::plan(&SourceFile::new("moved.asm", moved))
+        .unwrap_or_else(|d| panic!("{} diagnostics", d.len()));
     let original = plan("sample4");
     assert_eq!(p.parts, original.parts);
     assert_eq!(p.matrices, original.matrices);

@@ -107,3 +107,8 @@ fn geom() {
 fn plan() {
     check_phase("plan");
 }
+
+#[test]
+fn kin() {
+    check_phase("kin");
+}

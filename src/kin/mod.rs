@@ -27,6 +27,8 @@ pub enum IkError {
     OutOfRange { joint: usize, value: f64 },
     /// The gripper cannot turn to the yaw: the robot has no wrist roll.
     NoRoll { needed: f64, reached: f64 },
+    /// The tool point is on the cylindrical robot's axis: θ1 is undefined.
+    OnAxis,
 }
 
 /// Thesis Eq. 4.3: a translation.
@@ -145,7 +147,7 @@ fn cylindrical(
         let (fx, fy) = (px - (cy * tx - sy * ty), py - (sy * tx + cy * ty));
         let r = fx.hypot(fy);
         if r < 1e-12 {
-            return Err(IkError::Unreachable { residual: 0.0 });
+            return Err(IkError::OnAxis);
         }
         (fy.atan2(fx), r)
     } else {

@@ -62,15 +62,17 @@ pub enum KinError {
         help: String,
     },
 
-    #[error("`{part}` would arrive at yaw {reached}, not {needed}: the robot has no wrist roll")]
+    #[error(
+        "`{step}` needs the gripper at yaw {needed}, but without a wrist roll it arrives at yaw {reached}"
+    )]
     #[diagnostic(
         code(asmc::E0305),
         help(
-            "without a wrist roll the part turns with the arm; add a fourth joint `joint roll revolute z …`, or place it at the yaw it arrives at"
+            "without a wrist roll the gripper turns with the arm; add a fourth joint `joint roll revolute z …`, or give the poses the yaw the arm gives them"
         )
     )]
     NoWristRoll {
-        part: String,
+        step: String,
         needed: String,
         reached: String,
         #[label("the arm turns the part on the way")]

@@ -103,15 +103,14 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
         warnings: Vec::new(),
         task: String::new(),
         obstacles: None,
+        warned_at: None,
     };
     for task in &model.program.tasks {
         l.task = task.label.clone();
         let part = task.part.0;
         for op in &task.ops {
-            let before = l.errors.len();
-            l.operation(part, &op.kind, op.span);
-            if l.errors.len() > before {
-                // One diagnostic an operation; the rest of the task would be guesswork.
+            // One diagnostic: after a failed step, the rest would be guesswork.
+            if l.operation(part, &op.kind, op.span).is_none() {
                 break;
             }
         }
@@ -155,6 +154,8 @@ struct Lowerer<'a> {
     task: String,
     /// The pieces of what is present, cut once until a part leaves or arrives.
     obstacles: Option<Vec<(String, Pieces)>>,
+    /// The operation last warned of being near a singularity.
+    warned_at: Option<u32>,
 }
 
 impl Lowerer<'_> {
@@ -209,7 +210,8 @@ impl Lowerer<'_> {
         kin::tool_pose(&self.model.robot, &self.q)
     }
 
-    fn operation(&mut self, part: usize, op: &OpKind, span: Span) {
+    /// Lower one operation; `None` once a step has failed (reported).
+    fn operation(&mut self, part: usize, op: &OpKind, span: Span) -> Option<()> {
         let name = self.name(part).to_string();
         match op {
             OpKind::Pick => {
@@ -222,33 +224,33 @@ impl Lowerer<'_> {
                         opening: mm(opening),
                         span,
                     });
-                    return;
+                    return None;
                 }
                 let grasp = self.tool_for(part, &stock);
                 let step = |s: &str| format!("pick {name}: {s}");
                 let high = self.travel_height().max(grasp.position[2]);
-                self.joint_to_pose(lifted(grasp, high), step("approach"), span);
-                self.linear_to(grasp, step("descend"), span, 1.0);
+                self.joint_to_pose(lifted(grasp, high), step("approach"), span)?;
+                self.linear_to(grasp, step("descend"), span, 1.0)?;
                 self.dwell(self.model.gripper.actuation, step("grasp"));
                 self.closed = true;
                 self.present[part] = None;
                 self.obstacles = None;
                 self.carried = Some((part, stock.yaw));
                 let high = self.travel_height().max(grasp.position[2]);
-                self.linear_to(lifted(grasp, high), step("lift"), span, 1.0);
+                self.linear_to(lifted(grasp, high), step("lift"), span, 1.0)?;
             }
             OpKind::Move { via, to, linear } => {
                 let yaw = self.carried.map_or(to.yaw, |(_, y)| y);
                 let step = format!("move {name}");
                 for p in via {
                     let tool = self.tool_for(part, &Pose { position: *p, yaw });
-                    self.joint_to_pose(tool, format!("{step}: via"), span);
+                    self.joint_to_pose(tool, format!("{step}: via"), span)?;
                 }
                 let tool = self.tool_for(part, to);
                 if *linear {
-                    self.linear_to(tool, step, span, 1.0);
+                    self.linear_to(tool, step, span, 1.0)?;
                 } else {
-                    self.joint_to_pose(tool, step, span);
+                    self.joint_to_pose(tool, step, span)?;
                 }
             }
             OpKind::Rotate { angle, axis } => {
@@ -260,7 +262,7 @@ impl Lowerer<'_> {
                 {
                     *y += turn;
                 }
-                self.joint_to_pose(ToolPose { yaw, ..now }, format!("rotate {name}"), span);
+                self.joint_to_pose(ToolPose { yaw, ..now }, format!("rotate {name}"), span)?;
             }
             OpKind::Place {
                 at,
@@ -270,7 +272,7 @@ impl Lowerer<'_> {
             } => {
                 if along.dim == Dim::Z && !along.negative {
                     self.errors.push(KinError::FromBelow { part: name, span });
-                    return;
+                    return None;
                 }
                 let goal = self.tool_for(part, at);
                 let step = |s: &str| format!("place {name}: {s}");
@@ -285,16 +287,16 @@ impl Lowerer<'_> {
                     }
                 };
                 let high = self.travel_height().max(start.position[2]);
-                self.joint_to_pose(lifted(start, high), step("approach"), span);
+                self.joint_to_pose(lifted(start, high), step("approach"), span)?;
                 if along.dim == Dim::Z {
                     if *compliance {
                         let stretch = lifted(goal, goal.position[2] + COMPLIANT_STRETCH);
-                        self.linear_to(stretch, step("descend"), span, 1.0);
+                        self.linear_to(stretch, step("descend"), span, 1.0)?;
                     }
-                    self.linear_to(goal, step("insert"), span, scale);
+                    self.linear_to(goal, step("insert"), span, scale)?;
                 } else {
-                    self.linear_to(start, step("descend"), span, 1.0);
-                    self.linear_to(goal, step("insert"), span, scale);
+                    self.linear_to(start, step("descend"), span, 1.0)?;
+                    self.linear_to(goal, step("insert"), span, scale)?;
                 }
                 self.dwell(self.model.gripper.actuation, step("release"));
                 self.closed = false;
@@ -302,13 +304,14 @@ impl Lowerer<'_> {
                 self.present[part] = Some(self.scene.parts[part].clone());
                 self.obstacles = None;
                 if along.dim != Dim::Z {
-                    self.linear_to(start, step("withdraw"), span, 1.0);
+                    self.linear_to(start, step("withdraw"), span, 1.0)?;
                 }
                 let now = self.tool_now();
                 let high = self.travel_height().max(now.position[2]);
-                self.linear_to(lifted(now, high), step("retreat"), span, 1.0);
+                self.linear_to(lifted(now, high), step("retreat"), span, 1.0)?;
             }
         }
+        Some(())
     }
 
     /// Joint values for a tool pose, or a diagnostic.
@@ -316,9 +319,12 @@ impl Lowerer<'_> {
         let robot = &self.model.robot;
         match kin::inverse(robot, target, &self.q) {
             Ok(q) => {
+                // Warned once an operation (the samples of a line would repeat it).
                 if let RobotKind::Cylindrical { .. } = robot.kind
                     && q[1].abs() < SINGULAR_REACH
+                    && self.warned_at != Some(span.start)
                 {
+                    self.warned_at = Some(span.start);
                     self.warnings.push(KinError::NearSingularity {
                         step: step.to_string(),
                         joint: robot.joints[1].name.clone(),
@@ -353,13 +359,19 @@ impl Lowerer<'_> {
                 None
             }
             Err(IkError::NoRoll { needed, reached }) => {
-                let part = self
-                    .carried
-                    .map_or_else(String::new, |(p, _)| self.name(p).to_string());
                 self.errors.push(KinError::NoWristRoll {
-                    part,
+                    step: step.to_string(),
                     needed: deg(needed),
                     reached: deg(reached),
+                    span,
+                });
+                None
+            }
+            Err(IkError::OnAxis) => {
+                self.errors.push(KinError::Unreachable {
+                    step: step.to_string(),
+                    why: "the tool point is on the robot's axis, where the base angle is undefined"
+                        .into(),
                     span,
                 });
                 None
@@ -367,11 +379,10 @@ impl Lowerer<'_> {
         }
     }
 
-    fn joint_to_pose(&mut self, target: ToolPose, step: String, span: Span) {
-        if let Some(q) = self.solve(&target, &step, span) {
-            self.joint_to(q, step);
-            self.check_path(span);
-        }
+    fn joint_to_pose(&mut self, target: ToolPose, step: String, span: Span) -> Option<()> {
+        let q = self.solve(&target, &step, span)?;
+        self.joint_to(q, step);
+        self.check_path(span)
     }
 
     fn joint_to(&mut self, q: Vec<f64>, step: String) {
@@ -398,11 +409,11 @@ impl Lowerer<'_> {
 
     /// A straight line of the tool to `target`, as fast as the joints allow
     /// along it (their limits scaled by `scale`).
-    fn linear_to(&mut self, target: ToolPose, step: String, span: Span, scale: f64) {
+    fn linear_to(&mut self, target: ToolPose, step: String, span: Span, scale: f64) -> Option<()> {
         let from = self.tool_now();
         let length = distance(&from.position, &target.position);
         if length < 1e-12 {
-            return;
+            return Some(());
         }
         // Joint derivatives along the line, sampled every millimetre.
         let n = ((length / 1e-3).ceil() as usize).clamp(8, 2000);
@@ -419,7 +430,7 @@ impl Lowerer<'_> {
                 &step,
                 span,
             ) else {
-                return;
+                return None;
             };
             qs.push(q);
         }
@@ -477,16 +488,16 @@ impl Lowerer<'_> {
             duration,
             step,
         );
-        self.check_path(span);
+        self.check_path(span)
     }
 
     /// The carried part must not meet any solid present along the last segment.
-    fn check_path(&mut self, span: Span) {
+    fn check_path(&mut self, span: Span) -> Option<()> {
         let Some((part, _)) = self.carried else {
-            return;
+            return Some(());
         };
         let Some(index) = self.segments.len().checked_sub(1) else {
-            return;
+            return Some(());
         };
         let trajectory = Trajectory {
             robot: self.model.robot.clone(),
@@ -521,11 +532,12 @@ impl Lowerer<'_> {
                         at: format!("near ({}) mm", pose.position.map(mm).join(", ")),
                         help: "the path of the carried part crosses a solid already there; add a `via` point above it, or change the order".into(),
                     });
-                    return;
+                    return None;
                 }
             }
             previous = Some(pose);
         }
+        Some(())
     }
 
     /// The solids the carried part must miss: the table and every part present.

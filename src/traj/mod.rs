@@ -124,12 +124,16 @@ impl Trajectory {
                     .unwrap_or_else(|_| s.to.clone())
                 };
                 let (u, ud, udd) = profile.at(t);
-                // dq/du and d²q/du² by central differences along the line.
-                let h = 1e-5;
-                let (q0, qm, qp) = (at(u), at(u - h), at(u + h));
+                // dq/du and d²q/du² by central differences along the line,
+                // the stencil kept inside it near its ends; a step of 0.1 mm
+                // (or a thousandth of the line) keeps rounding out of q''.
+                let h = (length / 1000.0).max(1e-4).min(length / 4.0);
+                let c = u.clamp(h, (length - h).max(h));
+                let (q0, qm, qp) = (at(u), at(c - h), at(c + h));
+                let qc = at(c);
                 let dq: Vec<f64> = (0..n).map(|k| (qp[k] - qm[k]) / (2.0 * h)).collect();
                 let ddq: Vec<f64> = (0..n)
-                    .map(|k| (qp[k] - 2.0 * q0[k] + qm[k]) / (h * h))
+                    .map(|k| (qp[k] - 2.0 * qc[k] + qm[k]) / (h * h))
                     .collect();
                 let qd = (0..n).map(|k| dq[k] * ud).collect();
                 let qdd = (0..n).map(|k| ddq[k] * ud * ud + dq[k] * udd).collect();
