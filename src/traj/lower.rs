@@ -422,17 +422,11 @@ impl Lowerer<'_> {
             let f = i as f64 / n as f64;
             let p =
                 [0, 1, 2].map(|k| from.position[k] + f * (target.position[k] - from.position[k]));
-            let Some(q) = self.solve(
-                &ToolPose {
-                    position: p,
-                    yaw: target.yaw,
-                },
-                &step,
-                span,
-            ) else {
-                return None;
+            let pose = ToolPose {
+                position: p,
+                yaw: target.yaw,
             };
-            qs.push(q);
+            qs.push(self.solve(&pose, &step, span)?);
         }
         let du = length / n as f64;
         let limits = joint_limits(&self.model.robot, scale);
