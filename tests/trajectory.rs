@@ -239,3 +239,17 @@ fn fk_of_ik_for_a_serial_arm() {
         Err(IkError::Unreachable { .. })
     ));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    #[test]
+    fn the_closed_form_tool_pose_is_the_matrix_product(theta in -2.9f64..2.9, a2 in 0.1f64..0.7, d3 in 0.0f64..0.6, roll in -3.1f64..3.1) {
+        let robot = robot();
+        let q = [theta, a2, d3, roll];
+        let t = kin::forward(&robot, &q);
+        let fast = kin::tool_pose(&robot, &q);
+        let slow = ToolPose { position: [t[(0, 3)], t[(1, 3)], t[(2, 3)]], yaw: t[(1, 0)].atan2(t[(0, 0)]) };
+        prop_assert!(close(&fast, &slow));
+    }
+}

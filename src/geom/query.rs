@@ -160,6 +160,31 @@ impl Pieces {
         }
     }
 
+    pub fn bounds(&self) -> Option<super::stack::Aabb> {
+        self.bounds
+    }
+
+    /// A box holding the pieces turned by `yaw` about z and moved by `offset`
+    /// (the turned corners of their box: cheap, and never too small).
+    pub fn placed_bounds(&self, yaw: f64, offset: [f64; 3]) -> Option<super::stack::Aabb> {
+        let b = self.bounds?;
+        let (s, c) = yaw.sin_cos();
+        let corners = [
+            [b.min[0], b.min[1]],
+            [b.max[0], b.min[1]],
+            [b.min[0], b.max[1]],
+            [b.max[0], b.max[1]],
+        ];
+        let xs = corners.map(|p| c * p[0] - s * p[1] + offset[0]);
+        let ys = corners.map(|p| s * p[0] + c * p[1] + offset[1]);
+        let lo = |v: [f64; 4]| v.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = |v: [f64; 4]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        Some(super::stack::Aabb {
+            min: [lo(xs), lo(ys), b.min[2] + offset[2]],
+            max: [hi(xs), hi(ys), b.max[2] + offset[2]],
+        })
+    }
+
     /// The same pieces turned by `yaw` about z, then moved by `offset`.
     pub fn placed(&self, yaw: f64, offset: [f64; 3]) -> Pieces {
         let (s, c) = yaw.sin_cos();

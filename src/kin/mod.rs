@@ -83,7 +83,32 @@ pub fn forward(robot: &Robot, q: &[f64]) -> Matrix4<f64> {
 }
 
 /// The tool pose of joint values (position and yaw of the tool frame).
+///
+/// For the cylindrical robot, Eq. 4.8 multiplied out by hand (the samplers
+/// call this for every sample); [`forward`] is the matrix product, and a
+/// test holds the two equal.
 pub fn tool_pose(robot: &Robot, q: &[f64]) -> ToolPose {
+    if let RobotKind::Cylindrical { d1 } = robot.kind
+        && q.len() >= 3
+        && robot.joints.iter().all(|j| j.offset == [0.0; 3])
+    {
+        let (theta, a2, d3) = (q[0], q[1], q[2]);
+        let roll = q.get(3).copied().unwrap_or(0.0);
+        let b = robot.base;
+        let arm = b.yaw + theta;
+        let yaw = arm + roll;
+        let [tx, ty, tz] = robot.tool;
+        let (sa, ca) = arm.sin_cos();
+        let (sy, cy) = yaw.sin_cos();
+        return ToolPose {
+            position: [
+                b.position[0] + a2 * ca + cy * tx - sy * ty,
+                b.position[1] + a2 * sa + sy * tx + cy * ty,
+                b.position[2] + d1 - d3 + tz,
+            ],
+            yaw: wrap(yaw),
+        };
+    }
     let t = forward(robot, q);
     ToolPose {
         position: [t[(0, 3)], t[(1, 3)], t[(2, 3)]],

@@ -510,10 +510,33 @@ impl Lowerer<'_> {
             // From the last sample to this one as a straight piece (at the
             // last sample's yaw); the pose here as it is.
             let from = previous.unwrap_or(pose);
+            previous = Some(pose);
+            // Broad phase: the box swept from the last sample to this one.
+            let (Some(a), Some(b)) = (
+                carried.placed_bounds(from.yaw, from.position),
+                carried.placed_bounds(pose.yaw, pose.position),
+            ) else {
+                continue;
+            };
+            let swept = crate::geom::stack::Aabb {
+                min: [0, 1, 2].map(|k| a.min[k].min(b.min[k])),
+                max: [0, 1, 2].map(|k| a.max[k].max(b.max[k])),
+            };
+            let near: Vec<&(String, Pieces)> = obstacles
+                .iter()
+                .filter(|(_, o)| {
+                    o.bounds().is_some_and(|ob| {
+                        (0..3).all(|k| swept.min[k] < ob.max[k] && ob.min[k] < swept.max[k])
+                    })
+                })
+                .collect();
+            if near.is_empty() {
+                continue;
+            }
             let moving = carried.placed(from.yaw, from.position);
             let here = carried.placed(pose.yaw, pose.position);
             let motion = [0, 1, 2].map(|k| pose.position[k] - from.position[k]);
-            for (other, solid) in &obstacles {
+            for (other, solid) in near {
                 if first_contact_pieces(&moving, solid, motion).is_some()
                     || first_contact_pieces(&here, solid, [0.0; 3]).is_some()
                 {
@@ -529,7 +552,6 @@ impl Lowerer<'_> {
                     return None;
                 }
             }
-            previous = Some(pose);
         }
         Some(())
     }
