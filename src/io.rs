@@ -98,3 +98,40 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     }
     result
 }
+
+/// Write a directory of files as a whole: into a temporary directory beside
+/// it, then renamed into place (replacing an earlier one), so that an
+/// interrupted run leaves no half set.
+pub fn write_dir_atomic(dir: &Path, files: &[(String, String)]) -> std::io::Result<()> {
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let name = dir
+        .file_name()
+        .ok_or_else(|| std::io::Error::other("the path names no directory"))?
+        .to_string_lossy()
+        .to_string();
+    let tmp = parent.join(format!(".{name}.asmc-{}.tmp", std::process::id()));
+    let old = parent.join(format!(".{name}.asmc-{}.old", std::process::id()));
+    let result = (|| {
+        let _ = std::fs::remove_dir_all(&tmp);
+        std::fs::create_dir_all(&tmp)?;
+        for (file, text) in files {
+            std::fs::write(tmp.join(file), text)?;
+        }
+        if dir.exists() {
+            std::fs::rename(dir, &old)?;
+        }
+        std::fs::rename(&tmp, dir)?;
+        let _ = std::fs::remove_dir_all(&old);
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_dir_all(&tmp);
+        if !dir.exists() && old.exists() {
+            let _ = std::fs::rename(&old, dir);
+        }
+    }
+    result
+}

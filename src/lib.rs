@@ -12,6 +12,7 @@ pub mod geom;
 pub mod io;
 pub mod kin;
 pub mod plan;
+pub mod reseq;
 pub mod sema;
 pub mod suggest;
 pub mod syntax;

@@ -84,6 +84,37 @@ enum Command {
         #[arg(long)]
         derivatives: bool,
     },
+    /// Write every feasible alternative program, re-ordered, in the same language.
+    ///
+    /// One complete program per feasible sequence, in the order of the
+    /// thesis' Appendix A (sequence 1 is the taught order), each checked and
+    /// compiled, headed by its sequence number, its order and its cycle time;
+    /// plus `index.txt`. The directory is written whole or not at all.
+    Resequence {
+        /// The taught `.asm` program, or `-` for standard input.
+        file: String,
+        /// The directory to write (replaced as a whole when complete).
+        #[arg(short, long, value_name = "DIR", required_unless_present = "count")]
+        output: Option<std::path::PathBuf>,
+        /// Print only the exact number of feasible programs.
+        #[arg(long)]
+        count: bool,
+        /// Write at most N programs.
+        #[arg(long, value_name = "N")]
+        limit: Option<u64>,
+        /// Start after the first K sequences.
+        #[arg(long, value_name = "K", default_value = "0")]
+        skip: String,
+        /// Write them all, however many.
+        #[arg(long, conflicts_with = "limit")]
+        all: bool,
+        /// Write the K programs with the least cycle time.
+        #[arg(long, value_name = "K", conflicts_with_all = ["order", "limit", "skip"])]
+        best: Option<usize>,
+        /// Write the one program a rule chooses: `larger-first` (thesis §6.2.4).
+        #[arg(long, value_enum)]
+        order: Option<Rule>,
+    },
     /// Print a program in canonical form.
     ///
     /// Without options, prints the canonical form on standard output.
@@ -97,6 +128,12 @@ enum Command {
         #[arg(long)]
         write: bool,
     },
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Rule {
+    /// Larger parts first (by volume), ties by the taught order.
+    LargerFirst,
 }
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
@@ -120,6 +157,27 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Check { file, format } => check(&file, format),
         Command::Fmt { file, check, write } => fmt(&file, check, write),
+        Command::Resequence {
+            file,
+            output,
+            count,
+            limit,
+            skip,
+            all,
+            best,
+            order,
+        } => resequence(
+            &file,
+            output.as_deref(),
+            Reseq {
+                count,
+                limit,
+                skip,
+                all,
+                best,
+                order,
+            },
+        ),
         Command::Compile {
             file,
             output,
@@ -263,7 +321,7 @@ struct PlanOutput {
 const SEQUENCE_GUARD: u64 = 1_000_000;
 
 fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
-    use asmc::plan::{enumerate::Extensions, graph, report};
+    use asmc::plan::{enumerate::Walker, graph, report};
     use num_bigint::BigUint;
     use std::io::Write;
 
@@ -312,7 +370,7 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
                 );
                 return Ok(ExitCode::FAILURE);
             }
-            let mut walk = Extensions::<u128>::starting_at(&plan.poset, &skip);
+            let mut walk = Walker::starting_at(&plan.poset, &skip);
             let mut number = skip + 1u32;
             let mut printed = 0u64;
             while out.limit.is_none_or(|l| printed < l) {
@@ -405,6 +463,200 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
         "cycle",
         trajectory.duration(),
         samples.len()
+    );
+    ExitCode::SUCCESS
+}
+
+/// What `asmc resequence` writes.
+struct Reseq {
+    count: bool,
+    limit: Option<u64>,
+    skip: String,
+    all: bool,
+    best: Option<usize>,
+    order: Option<Rule>,
+}
+
+/// More programs than this are written only with `--limit` or `--all`.
+const PROGRAM_GUARD: u64 = 10_000;
+
+fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
+    use asmc::plan::enumerate::{Walker, rank};
+    use num_bigint::BigUint;
+
+    let file = match read(path, Format::Human) {
+        Ok(file) => file,
+        Err(code) => return code,
+    };
+    let (model, plan, warnings) = match asmc::plan(&file) {
+        Ok(planned) => planned,
+        Err(diags) => return report(&file, &diags, Format::Human),
+    };
+    if !warnings.is_empty() {
+        report(&file, &warnings, Format::Human);
+    }
+    let total = plan.counts.sequences.clone();
+    if options.count {
+        println!("{total}");
+        return ExitCode::SUCCESS;
+    }
+    let Some(dir) = output else {
+        eprintln!("error: `-o DIR` is needed to write programs");
+        return ExitCode::from(2);
+    };
+    let ast = match asmc::syntax::parse(&file.text) {
+        Ok(ast) => ast,
+        Err(e) => return report(&file, &diagnostics::boxed(e), Format::Human),
+    };
+    let skip: BigUint = match options.skip.parse() {
+        Ok(k) => k,
+        Err(_) => {
+            eprintln!("error: `--skip {}` is not a whole number", options.skip);
+            return ExitCode::from(2);
+        }
+    };
+    // The sequences to write: (SeqNo, order).
+    let mut chosen: Vec<(BigUint, Vec<usize>)> = Vec::new();
+    let mut method = String::new();
+    if let Some(Rule::LargerFirst) = options.order {
+        let volumes: Vec<f64> = model
+            .parts
+            .iter()
+            .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
+            .collect();
+        let order = asmc::reseq::larger_first(&plan, &volumes);
+        let number = rank::<u128>(&plan.poset, &order).map_or(BigUint::ZERO, |r| r + 1u32);
+        chosen.push((number, order));
+        method = "larger parts first (by volume), ties by the taught order".into();
+    } else {
+        let remaining = if skip < total {
+            &total - &skip
+        } else {
+            BigUint::ZERO
+        };
+        let exhaustive = options.best.is_some() && remaining <= BigUint::from(PROGRAM_GUARD);
+        if options.best.is_none()
+            && options.limit.is_none()
+            && !options.all
+            && remaining > BigUint::from(PROGRAM_GUARD)
+        {
+            eprintln!(
+                "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
+            );
+            eprintln!(
+                "  help: choose a window with `--limit N` (and `--skip K`), `--best K`, or pass `--all`"
+            );
+            return ExitCode::FAILURE;
+        }
+        let limit = match (options.best, options.limit) {
+            (Some(_), _) => PROGRAM_GUARD,
+            (None, Some(l)) => l,
+            (None, None) => u64::MAX,
+        };
+        let mut walk = Walker::starting_at(&plan.poset, &skip);
+        let mut number = skip + 1u32;
+        while (chosen.len() as u64) < limit {
+            let Some(order) = walk.next_sequence() else {
+                break;
+            };
+            chosen.push((number.clone(), order.to_vec()));
+            number += 1u32;
+        }
+        if options.best.is_some() {
+            method = if exhaustive {
+                "exact: every feasible program compiled and timed".into()
+            } else {
+                format!(
+                    "heuristic: the best of the first {PROGRAM_GUARD} programs in sequence order"
+                )
+            };
+        }
+    }
+    // Check, compile and time every chosen program, two at a time per core.
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .max(1);
+    let progress = std::io::stderr().is_terminal() && chosen.len() > 20;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let how_many = chosen.len();
+    let results: Vec<Result<asmc::reseq::Program, Vec<BoxedDiagnostic>>> = {
+        let chunk = chosen.len().div_ceil(threads).max(1);
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = chosen
+                .chunks(chunk)
+                .map(|part| {
+                    let (ast, plan, done) = (&ast, &plan, &done);
+                    scope.spawn(move || {
+                        part.iter()
+                            .map(|(number, order)| {
+                                let r = asmc::reseq::program(ast, plan, order, &number.to_string());
+                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                                if progress && n % 10 == 0 {
+                                    eprint!("\r  {n} / {how_many} programs checked and compiled");
+                                }
+                                r
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().unwrap_or_default())
+                .collect()
+        })
+    };
+    if progress {
+        eprintln!();
+    }
+    let mut programs = Vec::with_capacity(results.len());
+    for ((number, _), result) in chosen.iter().zip(results) {
+        match result {
+            Ok(p) => programs.push((number.clone(), p)),
+            Err(diags) => {
+                eprintln!("error: sequence {number} does not compile:");
+                let source = SourceFile::new(format!("sequence {number}"), String::new());
+                eprint!("{}", diagnostics::render(&source, &diags, style()));
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    if let Some(k) = options.best {
+        programs.sort_by(|a, b| a.1.cycle.total_cmp(&b.1.cycle).then(a.0.cmp(&b.0)));
+        programs.truncate(k);
+    }
+    let width = total.to_string().len().max(4);
+    let mut index = String::new();
+    if !method.is_empty() {
+        index.push_str(&format!("# {method}\n"));
+    }
+    let mut files: Vec<(String, String)> = Vec::new();
+    for (number, p) in &programs {
+        let name = format!("seq-{number:0>width$}.asm");
+        let order_line = p
+            .text
+            .lines()
+            .next()
+            .unwrap_or("")
+            .trim_start_matches("// ");
+        index.push_str(&format!("{order_line}   {:.3} s\n", p.cycle));
+        files.push((name, p.text.clone()));
+    }
+    files.push(("index.txt".into(), index));
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
+        eprintln!("error: cannot write `{}`: {e}", dir.display());
+        return ExitCode::FAILURE;
+    }
+    eprintln!(
+        "{}: {} of {total} feasible programs written to {}{}",
+        file.name,
+        programs.len(),
+        dir.display(),
+        if method.is_empty() {
+            String::new()
+        } else {
+            format!(" ({method})")
+        }
     );
     ExitCode::SUCCESS
 }

@@ -3,7 +3,7 @@
 //! order), in memory linear in the number of parts.
 
 use super::count::Completions;
-use super::poset::{Bits, Poset, masks, successors};
+use super::poset::{Bits, Poset, Wide, masks, successors};
 use num_bigint::BigUint;
 
 /// A depth-first walk of the feasible assembly tree, smallest index first.
@@ -161,6 +161,55 @@ impl<B: Bits> Extensions<B> {
     }
 }
 
+/// A walk over the sequences of any number of parts: bit sets of 128 bits
+/// where they suffice, of any width beyond.
+pub enum Walker {
+    Narrow(Extensions<u128>),
+    Wide(Extensions<Wide>),
+}
+
+impl Walker {
+    /// The sequences from the `skip`-th (0-based) on.
+    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Walker {
+        if poset.len() <= 128 {
+            Walker::Narrow(Extensions::starting_at(poset, skip))
+        } else {
+            Walker::Wide(Extensions::starting_at(poset, skip))
+        }
+    }
+
+    pub fn next_sequence(&mut self) -> Option<&[usize]> {
+        match self {
+            Walker::Narrow(w) => w.next_sequence(),
+            Walker::Wide(w) => w.next_sequence(),
+        }
+    }
+}
+
+/// The 0-based position of `order` in the lexicographic list of sequences:
+/// how many sequences come before it (each smaller choice at each step
+/// contributes the number of its completions). `None` if it is not one.
+pub fn rank<B: Bits>(poset: &Poset, order: &[usize]) -> Option<BigUint> {
+    if !poset.is_linear_extension(order) {
+        return None;
+    }
+    let masks: Vec<B> = masks(poset);
+    let mut completions = Completions::<B>::new(poset);
+    let mut placed = B::empty(poset.len());
+    let mut before = BigUint::ZERO;
+    for (depth, &x) in order.iter().enumerate() {
+        for (y, mask) in masks.iter().enumerate().take(x) {
+            if !placed.contains(y) && mask.is_subset(&placed) {
+                let mut with = placed.clone();
+                with.insert(y);
+                before += completions.from(&with, depth + 1);
+            }
+        }
+        placed.insert(x);
+    }
+    Some(before)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,6 +249,15 @@ mod tests {
                 std::iter::from_fn(|| walk.next_sequence().map(<[usize]>::to_vec)).collect();
             assert_eq!(rest, every[(k as usize).min(5)..].to_vec(), "skip {k}");
         }
+    }
+
+    #[test]
+    fn rank_inverts_the_enumeration() {
+        let poset = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
+        for (k, s) in all(&poset).iter().enumerate() {
+            assert_eq!(rank::<u128>(&poset, s), Some(BigUint::from(k)));
+        }
+        assert_eq!(rank::<u128>(&poset, &[2, 0, 1, 3]), None);
     }
 
     #[test]

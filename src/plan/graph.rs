@@ -2,7 +2,7 @@
 //! (Definition 5.5), as values and as Graphviz DOT.
 
 use super::Plan;
-use super::poset::{Bits, masks};
+use super::poset::{Bits, Wide, masks};
 use petgraph::graph::{DiGraph, NodeIndex};
 use std::fmt::Write;
 
@@ -47,18 +47,34 @@ pub struct TreeNode {
 /// The feasible assembly tree, built depth first up to `budget` nodes.
 /// Returns the tree and whether it was cut.
 pub fn assembly_tree(plan: &Plan, budget: usize) -> (TreeNode, bool) {
-    let masks: Vec<u128> = masks(&plan.poset);
     let mut left = budget;
     let mut cut = false;
     let mut root = TreeNode {
         part: None,
         children: Vec::new(),
     };
-    grow(&mut root, 0, &masks, &mut left, &mut cut);
+    let n = plan.poset.len();
+    if n <= 128 {
+        grow(
+            &mut root,
+            u128::empty(n),
+            &masks::<u128>(&plan.poset),
+            &mut left,
+            &mut cut,
+        );
+    } else {
+        grow(
+            &mut root,
+            Wide::empty(n),
+            &masks::<Wide>(&plan.poset),
+            &mut left,
+            &mut cut,
+        );
+    }
     (root, cut)
 }
 
-fn grow(node: &mut TreeNode, placed: u128, masks: &[u128], left: &mut usize, cut: &mut bool) {
+fn grow<B: Bits>(node: &mut TreeNode, placed: B, masks: &[B], left: &mut usize, cut: &mut bool) {
     for (x, mask) in masks.iter().enumerate() {
         if placed.contains(x) || !mask.is_subset(&placed) {
             continue;
@@ -72,7 +88,7 @@ fn grow(node: &mut TreeNode, placed: u128, masks: &[u128], left: &mut usize, cut
             part: Some(x),
             children: Vec::new(),
         };
-        let mut next = placed;
+        let mut next = placed.clone();
         next.insert(x);
         grow(&mut child, next, masks, left, cut);
         node.children.push(child);
