@@ -297,3 +297,105 @@ fn compile_writes_atomically_and_nothing_on_error() {
         "no temporary left"
     );
 }
+
+#[test]
+fn resequence_counts_writes_and_refuses_too_many() {
+    let out = asmc(&["resequence", "--count", "examples/pendulum.asm"], None);
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "840\n");
+
+    let dir = scratch("reseq");
+    let target = dir.join("out");
+    std::fs::create_dir_all(&target).expect("an old directory");
+    std::fs::write(target.join("stale.asm"), "old").expect("write");
+    let t = target.to_str().expect("utf-8");
+    let run = asmc(&["resequence", "examples/sample4.asm", "-o", t], None);
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&target)
+        .expect("written")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "index.txt",
+            "seq-0001.asm",
+            "seq-0002.asm",
+            "seq-0003.asm",
+            "seq-0004.asm",
+            "seq-0005.asm"
+        ]
+    );
+    let index = std::fs::read_to_string(target.join("index.txt")).expect("index");
+    assert!(
+        index.starts_with("SeqNo : 1 Table => P1 => P2 => P3 => P4   "),
+        "{index}"
+    );
+    assert_eq!(index.lines().count(), 5);
+    assert_eq!(
+        std::fs::read_dir(&dir).expect("list").count(),
+        1,
+        "no temporary left"
+    );
+
+    // Eight free-standing parts: 8! = 40 320 programs, refused without --limit.
+    let mut source = String::from("units mm deg\n");
+    for i in 0..8 {
+        source.push_str(&format!("part P{i} = box(20, 20, 20)\n"));
+    }
+    source.push_str("workcell C {\n  table T = box(1200, 1200, 20) @ translate(-600, -600, -20)\n  robot A cylindrical {\n    d1 600\n    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2\n    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2\n    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2\n    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2\n  }\n  gripper G opening 0..80\n");
+    for i in 0..8 {
+        source.push_str(&format!("  stock P{i} at ({}, 300, 0)\n", -400 + 50 * i));
+    }
+    source.push_str("}\nprogram Free on C {\n");
+    for i in 0..8 {
+        source.push_str(&format!(
+            "  T{i} {{\n    pick P{i}\n    place P{i} on T at ({}, -10, 0)\n  }}\n",
+            200 + 40 * i
+        ));
+    }
+    source.push_str("}\n");
+    let refused = asmc(
+        &[
+            "resequence",
+            "-",
+            "-o",
+            dir.join("many").to_str().expect("utf-8"),
+        ],
+        Some(&source),
+    );
+    assert_eq!(refused.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains("40320 feasible programs") && stderr.contains("--limit"),
+        "{stderr}"
+    );
+    assert!(!dir.join("many").exists());
+    let window = asmc(
+        &[
+            "resequence",
+            "-",
+            "--limit",
+            "3",
+            "--skip",
+            "40317",
+            "-o",
+            dir.join("window").to_str().expect("utf-8"),
+        ],
+        Some(&source),
+    );
+    assert_eq!(
+        window.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&window.stderr)
+    );
+    let index = std::fs::read_to_string(dir.join("window/index.txt")).expect("index");
+    assert!(index.starts_with("SeqNo : 40318 "), "{index}");
+    assert_eq!(index.lines().count(), 3);
+}

@@ -1,0 +1,165 @@
+//! Re-programming: every feasible program of the pendulum (840) and of the
+//! eight random parts (48) is emitted, checked and compiled; the index agrees
+//! with the thesis' Appendix A.2; `--best 1` and the thesis' larger-first rule
+//! give stated programs.
+
+use asmc::diagnostics::SourceFile;
+use asmc::plan::Plan;
+use asmc::plan::enumerate::{Extensions, rank};
+use asmc::reseq;
+use asmc::syntax::ast::File;
+use num_bigint::BigUint;
+
+fn load(name: &str) -> (File, Plan, Vec<f64>) {
+    let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("readable");
+    let (model, plan, _) = asmc::plan(&SourceFile::new(path, text.clone()))
+        .unwrap_or_else(|d| panic!("{} diagnostics", d.len()));
+    let volumes = model
+        .parts
+        .iter()
+        .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
+        .collect();
+    (asmc::syntax::parse(&text).expect("parses"), plan, volumes)
+}
+
+fn orders(plan: &Plan) -> Vec<Vec<usize>> {
+    let mut walk = Extensions::<u128>::new(&plan.poset);
+    let mut out = Vec::new();
+    while let Some(o) = walk.next_sequence() {
+        out.push(o.to_vec());
+    }
+    out
+}
+
+/// Every program, compiled on all cores: (SeqNo, program).
+fn all_programs(ast: &File, plan: &Plan) -> Vec<reseq::Program> {
+    let orders = orders(plan);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let chunk = orders.len().div_ceil(threads).max(1);
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = orders
+            .chunks(chunk)
+            .enumerate()
+            .map(|(c, part)| {
+                scope.spawn(move || {
+                    part.iter()
+                        .enumerate()
+                        .map(|(i, order)| {
+                            let number = (c * chunk + i + 1).to_string();
+                            reseq::program(ast, plan, order, &number).unwrap_or_else(|d| {
+                                panic!("sequence {number}: {} diagnostics", d.len())
+                            })
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("a worker"))
+            .collect()
+    })
+}
+
+/// The pendulum's 840 programs, compiled once for the tests that read them.
+fn pendulum_programs() -> &'static [reseq::Program] {
+    static PROGRAMS: std::sync::OnceLock<Vec<reseq::Program>> = std::sync::OnceLock::new();
+    PROGRAMS.get_or_init(|| {
+        let (ast, plan, _) = load("pendulum");
+        all_programs(&ast, &plan)
+    })
+}
+
+#[test]
+fn every_pendulum_program_checks_and_compiles_and_the_index_matches_appendix_a2() {
+    let programs = pendulum_programs();
+    assert_eq!(programs.len(), 840);
+    let path = format!(
+        "{}/tests/data/pendulum_appendix_a2.txt",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let appendix = std::fs::read_to_string(path).expect("readable");
+    let appendix: Vec<&str> = appendix.lines().collect();
+    let index: Vec<String> = programs
+        .iter()
+        .map(|p| {
+            p.text
+                .lines()
+                .next()
+                .expect("a header")
+                .trim_start_matches("// ")
+                .to_string()
+        })
+        .collect();
+    assert_eq!(&index[..20], &appendix[..20]);
+    assert_eq!(&index[819..], &appendix[20..]);
+    for p in programs {
+        // Canonical: `asmc fmt` leaves it unchanged.
+        assert_eq!(
+            asmc::syntax::print(&asmc::syntax::parse(&p.text).expect("parses")),
+            p.text
+        );
+        assert!(p.cycle > 70.0 && p.cycle < 80.0, "{}", p.cycle);
+        assert!(p.dropped.is_empty());
+    }
+}
+
+#[test]
+fn every_random8_program_checks_and_compiles() {
+    let (ast, plan, _) = load("random8");
+    let programs = all_programs(&ast, &plan);
+    assert_eq!(programs.len(), 48);
+    for p in &programs {
+        let checked = asmc::check(&SourceFile::new("emitted.asm", p.text.clone()));
+        assert!(checked.diagnostics.is_empty());
+    }
+}
+
+#[test]
+fn resequencing_an_emitted_program_gives_the_same_sequences() {
+    let (ast, plan, _) = load("sample4");
+    let names = |plan: &Plan| -> std::collections::BTreeSet<Vec<String>> {
+        orders(plan)
+            .into_iter()
+            .map(|o| o.into_iter().map(|i| plan.parts[i].clone()).collect())
+            .collect()
+    };
+    let original = names(&plan);
+    for order in orders(&plan) {
+        let p = reseq::program(&ast, &plan, &order, "1").expect("compiles");
+        let (_, again, _) = asmc::plan(&SourceFile::new("again.asm", p.text))
+            .unwrap_or_else(|d| panic!("{}", d.len()));
+        assert_eq!(names(&again), original);
+    }
+}
+
+#[test]
+fn the_larger_first_rule_gives_the_thesis_pendulum_order() {
+    // §6.2.4: Table ⇒ Splate1 ⇒ Shaft ⇒ Lever ⇒ Spacer1 ⇒ Spacer2 ⇒ Spiece ⇒ Spacer3 ⇒ Spacer4 ⇒ Splate2.
+    let (_, plan, volumes) = load("pendulum");
+    let order = reseq::larger_first(&plan, &volumes);
+    assert_eq!(
+        plan.sequence_text(&order),
+        "Table => Splate1 => Shaft => Lever => Spacer1 => Spacer2 => Spiece => Spacer3 => Spacer4 => Splate2"
+    );
+    // It is sequence 805 of the 840.
+    assert_eq!(
+        rank::<u128>(&plan.poset, &order),
+        Some(BigUint::from(804u32))
+    );
+}
+
+#[test]
+fn the_fastest_pendulum_program_is_sequence_801() {
+    let (best, program) = pendulum_programs()
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.cycle.total_cmp(&b.1.cycle).then(a.0.cmp(&b.0)))
+        .expect("programs");
+    assert_eq!(best + 1, 801);
+    assert_eq!(format!("{:.3}", program.cycle), "75.023");
+    assert!(program.text.starts_with(
+        "// SeqNo : 801 Table => Splate1 => Shaft => Lever => Spacer1 => Spacer2 => Spacer3 => Spacer4 => Spiece => Splate2\n"
+    ));
+}
