@@ -148,7 +148,7 @@ enum Dot {
 enum Format {
     /// Diagnostics drawn against the source, for people.
     Human,
-    /// One JSON array of diagnostics on standard output, for tools.
+    /// JSON on standard output, for tools: the diagnostics (`check`), the plan (`plan`).
     Json,
 }
 
