@@ -76,8 +76,61 @@ impl Default for Style {
     }
 }
 
+/// At most this many diagnostics are drawn; the rest are counted.
+pub const RENDER_LIMIT: usize = 100;
+
+/// Lines longer than this are not drawn as snippets (the caret would be lost
+/// anyway): the diagnostic gives its line and column instead.
+const SNIPPET_LINE_LIMIT: usize = 2_000;
+
 /// Render diagnostics against their source, one after another.
 pub fn render(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -> String {
+    let long_lines = file.text.lines().any(|l| l.len() > SNIPPET_LINE_LIMIT);
+    let mut out = if long_lines {
+        diagnostics
+            .iter()
+            .take(RENDER_LIMIT)
+            .map(|d| plain(file, d.as_ref()))
+            .collect()
+    } else {
+        graphical(
+            file,
+            &diagnostics[..diagnostics.len().min(RENDER_LIMIT)],
+            style,
+        )
+    };
+    if diagnostics.len() > RENDER_LIMIT {
+        out.push_str(&format!(
+            "… and {} more\n",
+            diagnostics.len() - RENDER_LIMIT
+        ));
+    }
+    out
+}
+
+/// One diagnostic without a snippet: code, message, place, labels, help.
+fn plain(file: &SourceFile, d: &dyn Diagnostic) -> String {
+    let mut out = String::new();
+    if let Some(code) = d.code() {
+        out.push_str(&format!("{code}\n"));
+    }
+    out.push_str(&format!("  × {d}\n"));
+    for l in d.labels().into_iter().flatten() {
+        let (line, column) = file.line_column(l.offset());
+        out.push_str(&format!("  at {}:{line}:{column}", file.name));
+        if let Some(text) = l.label() {
+            out.push_str(&format!(": {text}"));
+        }
+        out.push('\n');
+    }
+    if let Some(help) = d.help() {
+        out.push_str(&format!("  help: {help}\n"));
+    }
+    out.push('\n');
+    out
+}
+
+fn graphical(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -> String {
     let theme = if style.color {
         GraphicalTheme::unicode()
     } else {

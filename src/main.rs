@@ -154,7 +154,34 @@ enum Format {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
+    // The phases recurse over nested CSG and long operator chains: a large
+    // stack, and a panic turned into a report instead of a backtrace.
+    std::panic::set_hook(Box::new(|info| {
+        let location = info
+            .location()
+            .map_or(String::new(), |l| format!(" at {}:{}", l.file(), l.line()));
+        let message = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown cause".into());
+        eprintln!("asmc::E9999\n\n  × internal error: {message}{location}");
+        eprintln!(
+            "  help: this is a bug in asmc, not in your program; please report it with the file that caused it"
+        );
+    }));
+    let worker = std::thread::Builder::new()
+        .stack_size(512 << 20)
+        .spawn(move || run(cli.command));
+    match worker.map(|w| w.join()) {
+        Ok(Ok(code)) => code,
+        _ => ExitCode::from(101),
+    }
+}
+
+fn run(command: Command) -> ExitCode {
+    match command {
         Command::Check { file, format } => check(&file, format),
         Command::Fmt { file, check, write } => fmt(&file, check, write),
         Command::Resequence {

@@ -399,3 +399,46 @@ fn resequence_counts_writes_and_refuses_too_many() {
     assert!(index.starts_with("SeqNo : 40318 "), "{index}");
     assert_eq!(index.lines().count(), 3);
 }
+
+#[test]
+fn deep_nesting_long_chains_and_floods_of_errors_are_bounded() {
+    // 20 000 nested parentheses: no stack overflow.
+    let deep = format!(
+        "units mm\npart X = {}box(1, 2, 3){}\n",
+        "(".repeat(20_000),
+        ")".repeat(20_000)
+    );
+    let out = asmc(&["check", "-"], Some(&deep));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // One part cut by 5 000 holes, on one 150 000-character line.
+    let holes: Vec<String> = (0..5_000)
+        .map(|i| format!("cylinder(r: 0.2, h: 1) @ translate({}, 1, 0)", i + 1))
+        .collect();
+    let board = format!(
+        "units mm\npart Board = box(5002, 2, 1) - {}\n",
+        holes.join(" - ")
+    );
+    let out = asmc(&["check", "-"], Some(&board));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // 10 003 errors on that line (2 a hole, 3 for the box): the first 100 drawn, the rest counted.
+    let flood = board.replacen("units mm\n", "", 1);
+    let out = asmc(&["check", "-"], Some(&flood));
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("… and 9903 more"),
+        "{}",
+        &stderr[stderr.len().saturating_sub(300)..]
+    );
+    assert!(stderr.ends_with("10003 errors in <stdin>\n"));
+}
