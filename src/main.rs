@@ -250,6 +250,25 @@ fn read(path: &str, format: Format) -> Result<SourceFile, ExitCode> {
     asmc::io::read_source(path).map_err(|(file, err)| report(&file, &[Box::new(err)], format))
 }
 
+/// Read the source and run a phase on it; its errors are shown and end the
+/// command, its warnings are shown and it goes on.
+fn load<T>(
+    path: &str,
+    format: Format,
+    phase: impl FnOnce(&SourceFile) -> Result<(T, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>>,
+) -> Result<(SourceFile, T), ExitCode> {
+    let file = read(path, format)?;
+    match phase(&file) {
+        Ok((value, warnings)) => {
+            if !warnings.is_empty() {
+                report(&file, &warnings, Format::Human);
+            }
+            Ok((file, value))
+        }
+        Err(diags) => Err(report(&file, &diags, format)),
+    }
+}
+
 /// Show diagnostics and return the exit code they call for.
 fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitCode {
     match format {
@@ -352,17 +371,10 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
     use num_bigint::BigUint;
     use std::io::Write;
 
-    let file = match read(path, format) {
-        Ok(file) => file,
+    let (_, (_, plan)) = match load(path, format, |f| asmc::plan(f).map(|(m, p, w)| ((m, p), w))) {
+        Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let (_, plan, warnings) = match asmc::plan(&file) {
-        Ok(planned) => planned,
-        Err(diags) => return report(&file, &diags, format),
-    };
-    if !warnings.is_empty() {
-        report(&file, &warnings, Format::Human);
-    }
     let skip: BigUint = match out.skip.parse() {
         Ok(k) => k,
         Err(_) => {
@@ -455,17 +467,12 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
             return ExitCode::from(2);
         }
     };
-    let file = match read(path, Format::Human) {
-        Ok(file) => file,
+    let (_, trajectory) = match load(path, Format::Human, |f| {
+        asmc::compile(f).map(|(_, t, w)| (t, w))
+    }) {
+        Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let (_, trajectory, warnings) = match asmc::compile(&file) {
-        Ok(compiled) => compiled,
-        Err(diags) => return report(&file, &diags, Format::Human),
-    };
-    if !warnings.is_empty() {
-        report(&file, &warnings, Format::Human);
-    }
     let samples = trajectory.sample(rate);
     let text = if json {
         let ros = asmc::emit::trajectory::ros(&trajectory, &samples);
@@ -511,17 +518,12 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     use asmc::plan::enumerate::{Walker, rank};
     use num_bigint::BigUint;
 
-    let file = match read(path, Format::Human) {
-        Ok(file) => file,
+    let (file, (model, plan)) = match load(path, Format::Human, |f| {
+        asmc::plan(f).map(|(m, p, w)| ((m, p), w))
+    }) {
+        Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let (model, plan, warnings) = match asmc::plan(&file) {
-        Ok(planned) => planned,
-        Err(diags) => return report(&file, &diags, Format::Human),
-    };
-    if !warnings.is_empty() {
-        report(&file, &warnings, Format::Human);
-    }
     let total = plan.counts.sequences.clone();
     if options.count {
         println!("{total}");
