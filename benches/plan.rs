@@ -2,10 +2,13 @@
 //!
 //! - Enumeration, counted only, of ESC12's 11 975 040 feasible orders: the
 //!   streaming walker against a plain recursive enumerator.
-//! - Exact counting over the downset lattice of ft53.4 (154 690 downsets) and
-//!   ESC25 (3 538 946 downsets): the level-by-level counter against a
-//!   memoised recursion keyed by `Vec<bool>` with big-integer counts (the
-//!   straightforward dynamic program), on ft53.4.
+//! - Exact counting of ft53.4 (154 690 downsets) and ESC25 (3 538 946
+//!   downsets), and of square grids, whose lattices do not come apart (a
+//!   10 × 10 grid has 184 756 downsets, 12 × 12 has 2 704 156): the counter
+//!   against a memoised recursion keyed by `Vec<bool>` with big-integer
+//!   counts (the straightforward dynamic program), side by side where the
+//!   baseline finishes in seconds. Grid counts are checked against the
+//!   hook length formula.
 //!
 //! Run with `cargo bench --bench plan`.
 
@@ -81,6 +84,45 @@ fn main() {
         plain / ours
     );
 
+    for side in [10usize, 12] {
+        // (i, j) before (i + 1, j) and (i, j + 1).
+        let mut constraints = Vec::new();
+        for i in 0..side {
+            for j in 0..side {
+                if i + 1 < side {
+                    constraints.push((i * side + j, (i + 1) * side + j));
+                }
+                if j + 1 < side {
+                    constraints.push((i * side + j, i * side + j + 1));
+                }
+            }
+        }
+        let grid = Poset::new(side * side, &constraints);
+        let t = Instant::now();
+        let c = count(&grid).expect("countable");
+        let ours = t.elapsed().as_secs_f64();
+        // Hook length formula: (n²)! / Π (i + j + 1).
+        let mut hooks = BigUint::from(1u32);
+        for i in 0..side {
+            for j in 0..side {
+                hooks *= (side - i - 1) + (side - j - 1) + 1;
+            }
+        }
+        let total: BigUint = (1..=(side * side) as u32).map(BigUint::from).product::<BigUint>() / hooks;
+        assert_eq!(c.sequences, total);
+        print!(
+            "counting a {side} x {side} grid: {} downsets, {} sequences: {:.3} s",
+            c.downsets, c.sequences, ours
+        );
+        if side == 10 {
+            let t = Instant::now();
+            let base = memo_count(&grid, &mut vec![false; grid.len()], &mut HashMap::new());
+            let plain = t.elapsed().as_secs_f64();
+            assert_eq!(base, c.sequences);
+            print!("; memoised-recursion baseline {plain:.3} s; ratio {:.1}x", plain / ours);
+        }
+        println!();
+    }
     for name in ["ft53.4", "ESC25"] {
         let s = sop(name);
         let t = Instant::now();

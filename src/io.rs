@@ -75,6 +75,19 @@ fn reason(e: &std::io::Error) -> String {
 /// Write `contents` to `path` atomically: readers see the old file or the new
 /// one, never a part of it.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    // A device or a pipe (`-o /dev/null`, `-o /dev/stdout`) is written to, not
+    // replaced: renaming over it would turn it into a regular file.
+    if let Ok(meta) = std::fs::metadata(path)
+        && !meta.is_file()
+    {
+        if meta.is_dir() {
+            return Err(std::io::Error::other("it is a directory"));
+        }
+        return std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .and_then(|mut f| std::io::Write::write_all(&mut f, contents));
+    }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -114,6 +127,9 @@ pub fn write_dir_atomic(dir: &Path, files: &[(String, String)]) -> std::io::Resu
         .to_string();
     let tmp = parent.join(format!(".{name}.asmc-{}.tmp", std::process::id()));
     let old = parent.join(format!(".{name}.asmc-{}.old", std::process::id()));
+    if dir.exists() && !dir.is_dir() {
+        return Err(std::io::Error::other("it exists and is not a directory"));
+    }
     let result = (|| {
         let _ = std::fs::remove_dir_all(&tmp);
         std::fs::create_dir_all(&tmp)?;

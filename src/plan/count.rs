@@ -16,7 +16,8 @@ pub struct Counts {
     pub sequences: BigUint,
     /// Downsets of the order (the empty one included): the product over components.
     pub downsets: BigUint,
-    /// The largest component, in elements.
+    /// The largest piece the lattice had to be swept for, in elements
+    /// (0 when the order came apart into chains and free parts).
     pub largest_component: usize,
 }
 
@@ -29,26 +30,116 @@ pub const LEVEL_LIMIT: usize = 20_000_000;
 pub struct TooWide(pub usize);
 
 /// Count the linear extensions of `poset` exactly.
+///
+/// The order is taken apart first, so that the lattice is swept only for
+/// the pieces that need it: independent components combine by a multinomial
+/// (their sequences interleave), and a part that comes before or after every
+/// other part of its component (a base plate, a cover) splits it into the
+/// parts below and above it, whose counts multiply.
 pub fn count(poset: &Poset) -> Result<Counts, TooWide> {
-    let mut sequences = BigUint::one();
-    let mut downsets = BigUint::one();
     let mut largest = 0;
-    let mut placed = 0u64;
-    for component in poset.components() {
-        let sub = poset.restrict(&component);
-        let (c, d) = count_connected(&sub).ok_or(TooWide(component.len()))?;
-        let k = component.len() as u64;
-        // Interleave this component's k elements among the `placed` before it.
-        sequences *= c * binomial(placed + k, k);
-        downsets *= d;
-        placed += k;
-        largest = largest.max(component.len());
-    }
+    let (sequences, downsets) = count_order(poset, &mut largest)?;
     Ok(Counts {
         sequences,
         downsets,
         largest_component: largest,
     })
+}
+
+/// Sequences and downsets of any order: its components, interleaved.
+fn count_order(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint), TooWide> {
+    let mut sequences = BigUint::one();
+    let mut downsets = BigUint::one();
+    let mut placed = 0u64;
+    for component in poset.components() {
+        let (c, d) = count_series(&poset.restrict(&component), largest)?;
+        let k = component.len() as u64;
+        // Interleave this component's k elements among the `placed` before it.
+        sequences *= c * binomial(placed + k, k);
+        downsets *= d;
+        placed += k;
+    }
+    Ok((sequences, downsets))
+}
+
+/// Sequences and downsets of a connected order, split at the elements
+/// comparable with every other (an ordinal sum of the pieces between them).
+fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint), TooWide> {
+    let n = poset.len();
+    if n <= 1 {
+        return Ok((BigUint::one(), BigUint::from(n as u32 + 1)));
+    }
+    let (below, above) = closure(poset);
+    let cut: Vec<bool> = (0..n).map(|x| below[x].len() + above[x].len() == n - 1).collect();
+    if !cut.iter().any(|&c| c) {
+        *largest = (*largest).max(n);
+        return count_connected(poset).ok_or(TooWide(n));
+    }
+    // Each element's place in the sum: how many cut elements lie below it;
+    // a cut element is a piece of its own, after the pieces below it.
+    let rank = |x: usize| below[x].iter().filter(|&&y| cut[y]).count();
+    let mut pieces: std::collections::BTreeMap<(usize, bool), Vec<usize>> = Default::default();
+    for x in 0..n {
+        pieces.entry((rank(x), cut[x])).or_default().push(x);
+    }
+    let mut sequences = BigUint::one();
+    let mut downsets = BigUint::one();
+    for ((_, is_cut), elements) in pieces {
+        let (c, d) = if is_cut {
+            (BigUint::one(), BigUint::from(2u32))
+        } else {
+            count_order(&poset.restrict(&elements), largest)?
+        };
+        // An ordinal sum: each downset is whole pieces below and one piece's downset.
+        sequences *= c;
+        downsets += d - 1u32;
+    }
+    Ok((sequences, downsets))
+}
+
+/// For each element, the elements below it and above it in the transitive closure.
+fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
+    let n = poset.len();
+    // Kahn's order: every element after its predecessors.
+    let succs = super::poset::successors(poset);
+    let mut indegree: Vec<usize> = poset.preds.iter().map(Vec::len).collect();
+    let mut order: Vec<usize> = (0..n).filter(|&x| indegree[x] == 0).collect();
+    let mut i = 0;
+    while i < order.len() {
+        for &y in &succs[order[i]] {
+            indegree[y] -= 1;
+            if indegree[y] == 0 {
+                order.push(y);
+            }
+        }
+        i += 1;
+    }
+    let words = n.div_ceil(64);
+    let mut down = vec![vec![0u64; words]; n];
+    for &x in &order {
+        for &p in &poset.preds[x] {
+            let (row, parent) = if p < x {
+                let (a, b) = down.split_at_mut(x);
+                (&mut b[0], &a[p])
+            } else {
+                let (a, b) = down.split_at_mut(p);
+                (&mut a[x], &b[0])
+            };
+            for w in 0..words {
+                row[w] |= parent[w];
+            }
+            row[p / 64] |= 1 << (p % 64);
+        }
+    }
+    let members = |bits: &[u64]| (0..n).filter(|&y| bits[y / 64] >> (y % 64) & 1 == 1).collect::<Vec<_>>();
+    let below: Vec<Vec<usize>> = down.iter().map(|b| members(b)).collect();
+    let mut above = vec![Vec::new(); n];
+    for (x, b) in below.iter().enumerate() {
+        for &y in b {
+            above[y].push(x);
+        }
+    }
+    (below, above)
 }
 
 /// Linear extensions and downsets of one component; `None` if too wide.
@@ -213,6 +304,23 @@ mod tests {
         .unwrap();
         assert_eq!(chain.sequences, BigUint::one());
         assert_eq!(chain.downsets, BigUint::from(8u32));
+    }
+
+    #[test]
+    fn a_base_and_a_cover_around_independent_parts() {
+        // 0 under everything, 31 over everything, 30 free parts between:
+        // 30! sequences; downsets 1 + 1 + (2^30 − 1) + 1.
+        let mut constraints = Vec::new();
+        for x in 1..=30 {
+            constraints.push((0, x));
+            constraints.push((x, 31));
+        }
+        let c = count(&Poset::new(32, &constraints)).unwrap();
+        let factorial: BigUint = (1..=30u32).map(BigUint::from).product();
+        assert_eq!(c.sequences, factorial);
+        assert_eq!(c.downsets, BigUint::from((1u64 << 30) + 2));
+        // Nothing was left for the lattice sweep.
+        assert_eq!(c.largest_component, 0);
     }
 
     #[test]

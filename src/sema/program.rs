@@ -169,7 +169,13 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                 ast::OpKind::Move {
                     via, to, linear, ..
                 } => {
-                    let to_si = pose(cx.units, to, errors);
+                    let mut to_si = pose(cx.units, to, errors);
+                    // A move keeps the part's turn: a target without a yaw has the held one.
+                    if to.yaw.is_none()
+                        && let Some(h) = holding
+                    {
+                        to_si.yaw = yaw_of(&h.orientation);
+                    }
                     match holding {
                         // A move keeps the part's turn; a yaw written on it must agree.
                         Some(h) if to.yaw.is_some() => {

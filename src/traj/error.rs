@@ -96,6 +96,18 @@ pub enum KinError {
         span: Span,
     },
 
+    #[error("`rotate {part} … about {axis}` tilts the part, and the compiler carries parts upright")]
+    #[diagnostic(
+        code(asmc::E0308),
+        help("only turns about z are compiled; turn the part in its stock pose, or model it in the orientation it is assembled in")
+    )]
+    Tilt {
+        part: String,
+        axis: String,
+        #[label("about {axis}")]
+        span: Span,
+    },
+
     #[error("a top-down gripper cannot insert `{part}` upwards (along +z)")]
     #[diagnostic(
         code(asmc::E0307),

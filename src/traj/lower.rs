@@ -231,8 +231,8 @@ impl Lowerer<'_> {
                 let high = self.travel_height().max(grasp.position[2]);
                 self.joint_to_pose(lifted(grasp, high), step("approach"), span)?;
                 self.linear_to(grasp, step("descend"), span, 1.0)?;
-                self.dwell(self.model.gripper.actuation, step("grasp"));
                 self.closed = true;
+                self.dwell(self.model.gripper.actuation, step("grasp"));
                 self.present[part] = None;
                 self.obstacles = None;
                 self.carried = Some((part, stock.yaw));
@@ -254,6 +254,14 @@ impl Lowerer<'_> {
                 }
             }
             OpKind::Rotate { angle, axis } => {
+                if axis.dim != Dim::Z {
+                    self.errors.push(KinError::Tilt {
+                        part: name,
+                        axis: axis.to_string(),
+                        span,
+                    });
+                    return None;
+                }
                 let now = self.tool_now();
                 let turn = if axis.negative { -angle } else { *angle };
                 let yaw = now.yaw + turn;
@@ -298,8 +306,8 @@ impl Lowerer<'_> {
                     self.linear_to(start, step("descend"), span, 1.0)?;
                     self.linear_to(goal, step("insert"), span, scale)?;
                 }
-                self.dwell(self.model.gripper.actuation, step("release"));
                 self.closed = false;
+                self.dwell(self.model.gripper.actuation, step("release"));
                 self.carried = None;
                 self.present[part] = Some(self.scene.parts[part].clone());
                 self.obstacles = None;
@@ -314,10 +322,16 @@ impl Lowerer<'_> {
         Some(())
     }
 
-    /// Joint values for a tool pose, or a diagnostic.
+    /// Joint values for a tool pose, near the current ones, or a diagnostic.
     fn solve(&mut self, target: &ToolPose, step: &str, span: Span) -> Option<Vec<f64>> {
+        let near = self.q.clone();
+        self.solve_near(target, &near, step, span)
+    }
+
+    /// Joint values for a tool pose, the solution nearest `near`, or a diagnostic.
+    fn solve_near(&mut self, target: &ToolPose, near: &[f64], step: &str, span: Span) -> Option<Vec<f64>> {
         let robot = &self.model.robot;
-        match kin::inverse(robot, target, &self.q) {
+        match kin::inverse(robot, target, near) {
             Ok(q) => {
                 // Warned once an operation (the samples of a line would repeat it).
                 if let RobotKind::Cylindrical { .. } = robot.kind
@@ -353,7 +367,7 @@ impl Lowerer<'_> {
             Err(IkError::Unreachable { residual }) => {
                 self.errors.push(KinError::Unreachable {
                     step: step.to_string(),
-                    why: format!("no joint values come closer than {} mm", mm(residual)),
+                    why: format!("the inverse kinematics does not converge (residual {residual:.3e})"),
                     span,
                 });
                 None
@@ -417,7 +431,7 @@ impl Lowerer<'_> {
         }
         // Joint derivatives along the line, sampled every millimetre.
         let n = ((length / 1e-3).ceil() as usize).clamp(8, 2000);
-        let mut qs = Vec::with_capacity(n + 1);
+        let mut qs: Vec<Vec<f64>> = Vec::with_capacity(n + 1);
         for i in 0..=n {
             let f = i as f64 / n as f64;
             let p =
@@ -426,7 +440,8 @@ impl Lowerer<'_> {
                 position: p,
                 yaw: target.yaw,
             };
-            qs.push(self.solve(&pose, &step, span)?);
+            let near = qs.last().cloned().unwrap_or_else(|| self.q.clone());
+            qs.push(self.solve_near(&pose, &near, &step, span)?);
         }
         let du = length / n as f64;
         let limits = joint_limits(&self.model.robot, scale);
