@@ -108,7 +108,10 @@ fn main() {
                 hooks *= (side - i - 1) + (side - j - 1) + 1;
             }
         }
-        let total: BigUint = (1..=(side * side) as u32).map(BigUint::from).product::<BigUint>() / hooks;
+        let total: BigUint = (1..=(side * side) as u32)
+            .map(BigUint::from)
+            .product::<BigUint>()
+            / hooks;
         assert_eq!(c.sequences, total);
         print!(
             "counting a {side} x {side} grid: {} downsets, {} sequences: {:.3} s",
@@ -119,7 +122,10 @@ fn main() {
             let base = memo_count(&grid, &mut vec![false; grid.len()], &mut HashMap::new());
             let plain = t.elapsed().as_secs_f64();
             assert_eq!(base, c.sequences);
-            print!("; memoised-recursion baseline {plain:.3} s; ratio {:.1}x", plain / ours);
+            print!(
+                "; memoised-recursion baseline {plain:.3} s; ratio {:.1}x",
+                plain / ours
+            );
         }
         println!();
     }

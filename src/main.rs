@@ -115,6 +115,19 @@ enum Command {
         #[arg(long, value_enum)]
         order: Option<Rule>,
     },
+    /// Draw pictures of a program into a directory.
+    ///
+    /// Writes the constraint graph (`cg.dot`, `cg.svg`), the feasible assembly
+    /// tree (`tree.dot`, `tree.svg`), the workcell seen from above with the
+    /// overlapping footprints (`topview.svg`) and each joint's motion against
+    /// time (`joints.svg`). The directory is written whole or not at all.
+    Render {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// The directory to write (replaced as a whole when complete).
+        #[arg(short, long, value_name = "DIR")]
+        output: std::path::PathBuf,
+    },
     /// Print a program in canonical form.
     ///
     /// Without options, prints the canonical form on standard output.
@@ -184,6 +197,7 @@ fn run(command: Command) -> ExitCode {
     match command {
         Command::Check { file, format } => check(&file, format),
         Command::Fmt { file, check, write } => fmt(&file, check, write),
+        Command::Render { file, output } => render(&file, &output),
         Command::Resequence {
             file,
             output,
@@ -686,6 +700,36 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         } else {
             format!(" ({method})")
         }
+    );
+    ExitCode::SUCCESS
+}
+
+fn render(path: &str, dir: &Path) -> ExitCode {
+    // Planning and compiling check the file alike: the compiler's warnings
+    // include the checker's, so they are the ones shown.
+    let (file, (model, plan, trajectory)) = match load(path, Format::Human, |f| {
+        let (_, plan, _) = asmc::plan(f)?;
+        let (model, trajectory, warnings) = asmc::compile(f)?;
+        Ok(((model, plan, trajectory), warnings))
+    }) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let scene = match asmc::geom::Scene::build(&model) {
+        Ok(scene) => scene,
+        Err(errors) => return report(&file, &diagnostics::boxed(errors), Format::Human),
+    };
+    let files = asmc::emit::render::render(&model, &plan, &trajectory, &scene);
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
+        eprintln!("error: cannot write `{}`: {e}", dir.display());
+        return ExitCode::FAILURE;
+    }
+    let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
+    eprintln!(
+        "{}: {} written to {}",
+        file.name,
+        names.join(", "),
+        dir.display()
     );
     ExitCode::SUCCESS
 }

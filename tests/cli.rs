@@ -446,8 +446,28 @@ fn deep_nesting_long_chains_and_floods_of_errors_are_bounded() {
 #[test]
 fn writing_to_a_device_writes_through_it() {
     use std::os::unix::fs::FileTypeExt;
-    let run = asmc(&["compile", "examples/sample4.asm", "--rate", "5", "-o", "/dev/null"], None);
-    assert_eq!(run.status.code(), Some(0), "{}", String::from_utf8_lossy(&run.stderr));
-    let kind = std::fs::metadata("/dev/null").expect("/dev/null").file_type();
-    assert!(kind.is_char_device(), "/dev/null must stay a device, not become a file");
+    let run = asmc(
+        &[
+            "compile",
+            "examples/sample4.asm",
+            "--rate",
+            "5",
+            "-o",
+            "/dev/null",
+        ],
+        None,
+    );
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let kind = std::fs::metadata("/dev/null")
+        .expect("/dev/null")
+        .file_type();
+    assert!(
+        kind.is_char_device(),
+        "/dev/null must stay a device, not become a file"
+    );
 }

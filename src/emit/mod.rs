@@ -1,3 +1,5 @@
 //! Phase 7: output files.
 
+pub mod render;
+pub mod svg;
 pub mod trajectory;

@@ -70,7 +70,9 @@ fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint)
         return Ok((BigUint::one(), BigUint::from(n as u32 + 1)));
     }
     let (below, above) = closure(poset);
-    let cut: Vec<bool> = (0..n).map(|x| below[x].len() + above[x].len() == n - 1).collect();
+    let cut: Vec<bool> = (0..n)
+        .map(|x| below[x].len() + above[x].len() == n - 1)
+        .collect();
     if !cut.iter().any(|&c| c) {
         *largest = (*largest).max(n);
         return count_connected(poset).ok_or(TooWide(n));
@@ -79,8 +81,8 @@ fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint)
     // a cut element is a piece of its own, after the pieces below it.
     let rank = |x: usize| below[x].iter().filter(|&&y| cut[y]).count();
     let mut pieces: std::collections::BTreeMap<(usize, bool), Vec<usize>> = Default::default();
-    for x in 0..n {
-        pieces.entry((rank(x), cut[x])).or_default().push(x);
+    for (x, &is_cut) in cut.iter().enumerate() {
+        pieces.entry((rank(x), is_cut)).or_default().push(x);
     }
     let mut sequences = BigUint::one();
     let mut downsets = BigUint::one();
@@ -131,7 +133,11 @@ fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
             row[p / 64] |= 1 << (p % 64);
         }
     }
-    let members = |bits: &[u64]| (0..n).filter(|&y| bits[y / 64] >> (y % 64) & 1 == 1).collect::<Vec<_>>();
+    let members = |bits: &[u64]| {
+        (0..n)
+            .filter(|&y| bits[y / 64] >> (y % 64) & 1 == 1)
+            .collect::<Vec<_>>()
+    };
     let below: Vec<Vec<usize>> = down.iter().map(|b| members(b)).collect();
     let mut above = vec![Vec::new(); n];
     for (x, b) in below.iter().enumerate() {

@@ -96,10 +96,14 @@ pub enum KinError {
         span: Span,
     },
 
-    #[error("`rotate {part} … about {axis}` tilts the part, and the compiler carries parts upright")]
+    #[error(
+        "`rotate {part} … about {axis}` tilts the part, and the compiler carries parts upright"
+    )]
     #[diagnostic(
         code(asmc::E0308),
-        help("only turns about z are compiled; turn the part in its stock pose, or model it in the orientation it is assembled in")
+        help(
+            "only turns about z are compiled; turn the part in its stock pose, or model it in the orientation it is assembled in"
+        )
     )]
     Tilt {
         part: String,

@@ -329,7 +329,13 @@ impl Lowerer<'_> {
     }
 
     /// Joint values for a tool pose, the solution nearest `near`, or a diagnostic.
-    fn solve_near(&mut self, target: &ToolPose, near: &[f64], step: &str, span: Span) -> Option<Vec<f64>> {
+    fn solve_near(
+        &mut self,
+        target: &ToolPose,
+        near: &[f64],
+        step: &str,
+        span: Span,
+    ) -> Option<Vec<f64>> {
         let robot = &self.model.robot;
         match kin::inverse(robot, target, near) {
             Ok(q) => {
@@ -367,7 +373,9 @@ impl Lowerer<'_> {
             Err(IkError::Unreachable { residual }) => {
                 self.errors.push(KinError::Unreachable {
                     step: step.to_string(),
-                    why: format!("the inverse kinematics does not converge (residual {residual:.3e})"),
+                    why: format!(
+                        "the inverse kinematics does not converge (residual {residual:.3e})"
+                    ),
                     span,
                 });
                 None
