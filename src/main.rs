@@ -109,10 +109,10 @@ enum Command {
         #[arg(long, conflicts_with = "limit")]
         all: bool,
         /// Write the K programs with the least cycle time.
-        #[arg(long, value_name = "K", conflicts_with_all = ["order", "limit", "skip"])]
-        best: Option<usize>,
+        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), conflicts_with_all = ["order", "limit", "skip", "all"])]
+        best: Option<u32>,
         /// Write the one program a rule chooses: `larger-first` (thesis §6.2.4).
-        #[arg(long, value_enum)]
+        #[arg(long, value_enum, conflicts_with_all = ["limit", "skip", "all"])]
         order: Option<Rule>,
     },
     /// Draw pictures of a program into a directory.
@@ -521,7 +521,7 @@ struct Reseq {
     limit: Option<u64>,
     skip: String,
     all: bool,
-    best: Option<usize>,
+    best: Option<u32>,
     order: Option<Rule>,
 }
 
@@ -622,7 +622,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     let progress = std::io::stderr().is_terminal() && chosen.len() > 20;
     let done = std::sync::atomic::AtomicUsize::new(0);
     let how_many = chosen.len();
-    let results: Vec<Result<asmc::reseq::Program, Vec<BoxedDiagnostic>>> = {
+    let joined: Vec<std::thread::Result<Vec<_>>> = {
         let chunk = chosen.len().div_ceil(threads).max(1);
         std::thread::scope(|scope| {
             let handles: Vec<_> = chosen
@@ -643,30 +643,45 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
                     })
                 })
                 .collect();
-            handles
-                .into_iter()
-                .flat_map(|h| h.join().unwrap_or_default())
-                .collect()
+            handles.into_iter().map(|h| h.join()).collect()
         })
     };
     if progress {
         eprintln!();
     }
-    let mut programs = Vec::with_capacity(results.len());
-    for ((number, _), result) in chosen.iter().zip(results) {
+    // A worker that panicked has been reported by the hook; nothing is written.
+    let Ok(results) = joined.into_iter().collect::<Result<Vec<Vec<_>>, _>>() else {
+        return ExitCode::from(101);
+    };
+    let mut programs = Vec::with_capacity(chosen.len());
+    let mut failed: Vec<(BigUint, String)> = Vec::new();
+    for ((number, order), result) in chosen.iter().zip(results.into_iter().flatten()) {
         match result {
             Ok(p) => programs.push((number.clone(), p)),
-            Err(diags) => {
-                eprintln!("error: sequence {number} does not compile:");
-                let source = SourceFile::new(format!("sequence {number}"), String::new());
-                eprint!("{}", diagnostics::render(&source, &diags, style()));
-                return ExitCode::FAILURE;
+            Err(failure) => {
+                // Feasible by the precedences, but not for this robot: reported, skipped.
+                let source = SourceFile::new(format!("sequence {number}"), failure.text);
+                eprint!(
+                    "{}",
+                    diagnostics::render(&source, &failure.diagnostics, style())
+                );
+                let why = failure
+                    .diagnostics
+                    .first()
+                    .map_or(String::new(), |d| d.to_string());
+                failed.push((
+                    number.clone(),
+                    format!(
+                        "SeqNo : {number} {}   not compiled: {why}",
+                        plan.sequence_text(order)
+                    ),
+                ));
             }
         }
     }
     if let Some(k) = options.best {
         programs.sort_by(|a, b| a.1.cycle.total_cmp(&b.1.cycle).then(a.0.cmp(&b.0)));
-        programs.truncate(k);
+        programs.truncate(k as usize);
     }
     let width = total.to_string().len().max(4);
     let mut index = String::new();
@@ -685,7 +700,25 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         index.push_str(&format!("{order_line}   {:.3} s\n", p.cycle));
         files.push((name, p.text.clone()));
     }
+    for (_, line) in &failed {
+        index.push_str(line);
+        index.push('\n');
+    }
     files.push(("index.txt".into(), index));
+    // Replace only a directory this command wrote before.
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        let foreign = entries.flatten().any(|e| {
+            let name = e.file_name().to_string_lossy().to_string();
+            !(name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm"))
+        });
+        if foreign {
+            eprintln!(
+                "error: `{}` holds other files than programs of asmc resequence; choose a new directory",
+                dir.display()
+            );
+            return ExitCode::FAILURE;
+        }
+    }
     if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
         eprintln!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;

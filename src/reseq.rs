@@ -24,14 +24,15 @@ pub struct Program {
     pub dropped: Vec<String>,
 }
 
+/// A re-ordered program that does not compile: its text and why.
+pub struct Failure {
+    pub text: String,
+    pub diagnostics: Vec<BoxedDiagnostic>,
+}
+
 /// The taught program with its tasks in `order` (taught indices), checked and
 /// compiled; `number` is its sequence number, for the header.
-pub fn program(
-    ast: &File,
-    plan: &Plan,
-    order: &[usize],
-    number: &str,
-) -> Result<Program, Vec<BoxedDiagnostic>> {
+pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result<Program, Failure> {
     let mut file = reordered(ast, order);
     let mut dropped = Vec::new();
     loop {
@@ -51,15 +52,20 @@ pub fn program(
             }
             Err(diagnostics) => {
                 // A collision on a taught move: drop the move, say so, retry.
+                let failure = |diagnostics| Failure {
+                    text: text.clone(),
+                    diagnostics,
+                };
                 let Some((offset, note)) = colliding_move(&diagnostics) else {
-                    return Err(diagnostics);
+                    return Err(failure(diagnostics));
                 };
-                let reparsed = parse(&text).map_err(crate::diagnostics::boxed)?;
-                let Some((task, op)) = locate(&reparsed, offset) else {
-                    return Err(diagnostics);
-                };
-                let Some(removed) = remove_op(&mut file, task, op, &note) else {
-                    return Err(diagnostics);
+                let located = parse(&text)
+                    .ok()
+                    .and_then(|reparsed| locate(&reparsed, offset));
+                let Some(removed) =
+                    located.and_then(|(task, op)| remove_op(&mut file, task, op, &note))
+                else {
+                    return Err(failure(diagnostics));
                 };
                 dropped.push(removed);
             }

@@ -306,7 +306,8 @@ fn resequence_counts_writes_and_refuses_too_many() {
     let dir = scratch("reseq");
     let target = dir.join("out");
     std::fs::create_dir_all(&target).expect("an old directory");
-    std::fs::write(target.join("stale.asm"), "old").expect("write");
+    // An earlier run's program is replaced with the whole directory.
+    std::fs::write(target.join("seq-0099.asm"), "old").expect("write");
     let t = target.to_str().expect("utf-8");
     let run = asmc(&["resequence", "examples/sample4.asm", "-o", t], None);
     assert_eq!(
@@ -342,6 +343,15 @@ fn resequence_counts_writes_and_refuses_too_many() {
         1,
         "no temporary left"
     );
+
+    // A directory holding anything else is left alone.
+    let notes = dir.join("notes");
+    std::fs::create_dir_all(&notes).expect("a directory");
+    std::fs::write(notes.join("notes.txt"), "mine").expect("write");
+    let refused = asmc(&["resequence", "examples/sample4.asm", "-o", notes.to_str().expect("utf-8")], None);
+    assert_eq!(refused.status.code(), Some(1));
+    assert_eq!(std::fs::read_to_string(notes.join("notes.txt")).expect("kept"), "mine");
+    std::fs::remove_dir_all(&notes).expect("clean up");
 
     // Eight free-standing parts: 8! = 40 320 programs, refused without --limit.
     let mut source = String::from("units mm deg\n");
@@ -470,4 +480,19 @@ fn writing_to_a_device_writes_through_it() {
         kind.is_char_device(),
         "/dev/null must stay a device, not become a file"
     );
+}
+
+#[test]
+fn resequence_lists_sequences_the_robot_cannot_do_and_writes_the_others() {
+    // Feasible by the precedences, but one order lifts a part above the
+    // robot's reach (d3 < 0): it is reported and listed, the others written.
+    let dir = scratch("reseq-tall");
+    let out = dir.join("out");
+    let run = asmc(&["resequence", "tests/data/tall_stack.asm", "-o", out.to_str().expect("utf-8")], None);
+    assert_eq!(run.status.code(), Some(0), "{}", String::from_utf8_lossy(&run.stderr));
+    let index = std::fs::read_to_string(out.join("index.txt")).expect("index");
+    let lines: Vec<&str> = index.lines().collect();
+    assert_eq!(lines.len(), 3);
+    assert!(lines[2].starts_with("SeqNo : 3 ") && lines[2].contains("not compiled: `pick D: lift` needs joint `d3`"), "{index}");
+    assert_eq!(std::fs::read_dir(&out).expect("list").count(), 3, "two programs and the index");
 }

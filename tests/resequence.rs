@@ -48,7 +48,7 @@ fn all_programs(ast: &File, plan: &Plan) -> Vec<reseq::Program> {
                         .map(|(i, order)| {
                             let number = (c * chunk + i + 1).to_string();
                             reseq::program(ast, plan, order, &number).unwrap_or_else(|d| {
-                                panic!("sequence {number}: {} diagnostics", d.len())
+                                panic!("sequence {number}: {} diagnostics", d.diagnostics.len())
                             })
                         })
                         .collect::<Vec<_>>()
@@ -127,7 +127,9 @@ fn resequencing_an_emitted_program_gives_the_same_sequences() {
     };
     let original = names(&plan);
     for order in orders(&plan) {
-        let p = reseq::program(&ast, &plan, &order, "1").expect("compiles");
+        let Ok(p) = reseq::program(&ast, &plan, &order, "1") else {
+            panic!("sequence {order:?} does not compile")
+        };
         let (_, again, _) = asmc::plan(&SourceFile::new("again.asm", p.text))
             .unwrap_or_else(|d| panic!("{}", d.len()));
         assert_eq!(names(&again), original);
