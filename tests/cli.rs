@@ -348,9 +348,20 @@ fn resequence_counts_writes_and_refuses_too_many() {
     let notes = dir.join("notes");
     std::fs::create_dir_all(&notes).expect("a directory");
     std::fs::write(notes.join("notes.txt"), "mine").expect("write");
-    let refused = asmc(&["resequence", "examples/sample4.asm", "-o", notes.to_str().expect("utf-8")], None);
+    let refused = asmc(
+        &[
+            "resequence",
+            "examples/sample4.asm",
+            "-o",
+            notes.to_str().expect("utf-8"),
+        ],
+        None,
+    );
     assert_eq!(refused.status.code(), Some(1));
-    assert_eq!(std::fs::read_to_string(notes.join("notes.txt")).expect("kept"), "mine");
+    assert_eq!(
+        std::fs::read_to_string(notes.join("notes.txt")).expect("kept"),
+        "mine"
+    );
     std::fs::remove_dir_all(&notes).expect("clean up");
 
     // Eight free-standing parts: 8! = 40 320 programs, refused without --limit.
@@ -488,11 +499,32 @@ fn resequence_lists_sequences_the_robot_cannot_do_and_writes_the_others() {
     // robot's reach (d3 < 0): it is reported and listed, the others written.
     let dir = scratch("reseq-tall");
     let out = dir.join("out");
-    let run = asmc(&["resequence", "tests/data/tall_stack.asm", "-o", out.to_str().expect("utf-8")], None);
-    assert_eq!(run.status.code(), Some(0), "{}", String::from_utf8_lossy(&run.stderr));
+    let run = asmc(
+        &[
+            "resequence",
+            "tests/data/tall_stack.asm",
+            "-o",
+            out.to_str().expect("utf-8"),
+        ],
+        None,
+    );
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let index = std::fs::read_to_string(out.join("index.txt")).expect("index");
     let lines: Vec<&str> = index.lines().collect();
     assert_eq!(lines.len(), 3);
-    assert!(lines[2].starts_with("SeqNo : 3 ") && lines[2].contains("not compiled: `pick D: lift` needs joint `d3`"), "{index}");
-    assert_eq!(std::fs::read_dir(&out).expect("list").count(), 3, "two programs and the index");
+    assert!(
+        lines[2].starts_with("SeqNo : 3 ")
+            && lines[2].contains("not compiled: `pick D: lift` needs joint `d3`"),
+        "{index}"
+    );
+    assert_eq!(
+        std::fs::read_dir(&out).expect("list").count(),
+        3,
+        "two programs and the index"
+    );
 }
