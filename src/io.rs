@@ -115,7 +115,7 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
 /// Write a directory of files as a whole: into a temporary directory beside
 /// it, then renamed into place (replacing an earlier one), so that an
 /// interrupted run leaves no half set.
-pub fn write_dir_atomic(dir: &Path, files: &[(String, String)]) -> std::io::Result<()> {
+pub fn write_dir_atomic<T: AsRef<[u8]>>(dir: &Path, files: &[(String, T)]) -> std::io::Result<()> {
     let parent = match dir.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),

@@ -752,7 +752,15 @@ fn render(path: &str, dir: &Path) -> ExitCode {
         Ok(scene) => scene,
         Err(errors) => return report(&file, &diagnostics::boxed(errors), Format::Human),
     };
-    let files = asmc::emit::render::render(&model, &plan, &trajectory, &scene);
+    let mut files: Vec<(String, Vec<u8>)> =
+        asmc::emit::render::render(&model, &plan, &trajectory, &scene)
+            .into_iter()
+            .map(|(name, text)| (name, text.into_bytes()))
+            .collect();
+    files.push((
+        "scene.glb".into(),
+        asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
+    ));
     if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
         eprintln!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;

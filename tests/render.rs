@@ -387,6 +387,7 @@ fn asmc_render_writes_the_directory() {
             "cg.dot",
             "cg.svg",
             "joints.svg",
+            "scene.glb",
             "topview.svg",
             "tree.dot",
             "tree.svg"
@@ -400,4 +401,129 @@ fn asmc_render_writes_the_directory() {
         );
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Check a `.glb` against the glTF 2.0 rules that can be checked offline;
+/// returns the JSON document and the animation's times.
+fn validate_glb(bytes: &[u8]) -> (serde_json::Value, Vec<f32>) {
+    let u32_at =
+        |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes")) as usize;
+    assert_eq!(u32_at(0), 0x4654_6C67, "magic glTF");
+    assert_eq!(u32_at(4), 2, "version 2");
+    assert_eq!(u32_at(8), bytes.len(), "total length");
+    let json_len = u32_at(12);
+    assert_eq!(u32_at(16), 0x4E4F_534A, "JSON chunk");
+    assert_eq!(json_len % 4, 0);
+    let doc: serde_json::Value = serde_json::from_slice(&bytes[20..20 + json_len]).expect("JSON");
+    let bin_at = 20 + json_len;
+    let bin_len = u32_at(bin_at);
+    assert_eq!(u32_at(bin_at + 4), 0x004E_4942, "BIN chunk");
+    assert_eq!(bin_at + 8 + bin_len, bytes.len());
+    let bin = &bytes[bin_at + 8..];
+    assert!(doc["buffers"][0]["byteLength"].as_u64().expect("a buffer") as usize <= bin_len);
+    let views = doc["bufferViews"].as_array().expect("views");
+    for v in views {
+        let end = v["byteOffset"].as_u64().unwrap_or(0) + v["byteLength"].as_u64().expect("length");
+        assert!(end as usize <= bin_len, "a view inside the buffer");
+    }
+    let floats = |accessor: &serde_json::Value| -> Vec<f32> {
+        let view = &views[accessor["bufferView"].as_u64().expect("a view") as usize];
+        let offset = view["byteOffset"].as_u64().unwrap_or(0) as usize;
+        let width = match accessor["type"].as_str() {
+            Some("SCALAR") => 1,
+            Some("VEC3") => 3,
+            Some("VEC4") => 4,
+            other => panic!("type {other:?}"),
+        };
+        let count = accessor["count"].as_u64().expect("a count") as usize;
+        assert!(
+            count * width * 4 <= view["byteLength"].as_u64().expect("length") as usize,
+            "count fits its view"
+        );
+        (0..count * width)
+            .map(|k| {
+                f32::from_le_bytes(
+                    bin[offset + 4 * k..offset + 4 * k + 4]
+                        .try_into()
+                        .expect("4 bytes"),
+                )
+            })
+            .collect()
+    };
+    for a in doc["accessors"].as_array().expect("accessors") {
+        if a["componentType"] == 5126 {
+            let data = floats(a);
+            let width = a["min"].as_array().expect("min").len();
+            for k in 0..width {
+                let lo = data
+                    .iter()
+                    .skip(k)
+                    .step_by(width)
+                    .copied()
+                    .fold(f32::INFINITY, f32::min);
+                let hi = data
+                    .iter()
+                    .skip(k)
+                    .step_by(width)
+                    .copied()
+                    .fold(f32::NEG_INFINITY, f32::max);
+                assert_eq!(
+                    a["min"][k].as_f64().expect("min") as f32,
+                    lo,
+                    "min is the data's"
+                );
+                assert_eq!(
+                    a["max"][k].as_f64().expect("max") as f32,
+                    hi,
+                    "max is the data's"
+                );
+            }
+        }
+    }
+    let nodes = doc["nodes"].as_array().expect("nodes").len();
+    let animation = &doc["animations"][0];
+    for c in animation["channels"].as_array().expect("channels") {
+        assert!((c["target"]["node"].as_u64().expect("a node") as usize) < nodes);
+    }
+    let input =
+        &doc["accessors"][animation["samplers"][0]["input"].as_u64().expect("input") as usize];
+    let times = floats(input);
+    (doc, times)
+}
+
+#[test]
+fn the_animated_scene_is_valid_gltf_timed_like_the_trajectory() {
+    for name in ["sample4", "random8", "best7", "worst7", "pendulum"] {
+        let Compiled {
+            model,
+            trajectory,
+            scene,
+            ..
+        } = compiled(name);
+        let bytes = asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0);
+        let (doc, times) = validate_glb(&bytes);
+        assert!(
+            times.windows(2).all(|w| w[1] > w[0]),
+            "{name}: times increase"
+        );
+        assert_eq!(times[0], 0.0);
+        assert_eq!(
+            *times.last().expect("times"),
+            trajectory.duration() as f32,
+            "{name}"
+        );
+        let samples = trajectory.sample(25.0);
+        assert_eq!(times.len(), samples.len());
+        // The table, every part, the robot's column, arm and wrist, the root.
+        assert_eq!(
+            doc["nodes"].as_array().expect("nodes").len(),
+            1 + model.parts.len() + 3 + 1,
+            "{name}"
+        );
+        assert_eq!(
+            bytes,
+            asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
+            "{name}: deterministic"
+        );
+    }
 }

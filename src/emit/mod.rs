@@ -1,5 +1,6 @@
 //! Phase 7: output files.
 
+pub mod gltf;
 pub mod render;
 pub mod svg;
 pub mod trajectory;

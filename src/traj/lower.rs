@@ -56,6 +56,18 @@ struct Grasp {
     width: f64,
 }
 
+/// Where the gripper holds a part of this solid, in the part's frame: the
+/// middle of its footprint's box, at its top.
+pub fn grasp_point(local: &Stack) -> [f64; 3] {
+    local.bounds().map_or([0.0; 3], |b| {
+        [
+            0.5 * (b.min[0] + b.max[0]),
+            0.5 * (b.min[1] + b.max[1]),
+            b.max[2],
+        ]
+    })
+}
+
 /// Lower a checked program whose scene is built.
 pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     let local: Vec<Stack> = model
@@ -71,11 +83,7 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
                 max: [0.0; 3],
             });
             Grasp {
-                point: [
-                    0.5 * (b.min[0] + b.max[0]),
-                    0.5 * (b.min[1] + b.max[1]),
-                    b.max[2],
-                ],
+                point: grasp_point(s),
                 hang: b.max[2] - b.min[2],
                 width: (b.max[0] - b.min[0]).min(b.max[1] - b.min[1]),
             }
