@@ -113,9 +113,24 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
 }
 
 /// Write a directory of files as a whole: into a temporary directory beside
-/// it, then renamed into place (replacing an earlier one), so that an
-/// interrupted run leaves no half set.
-pub fn write_dir_atomic<T: AsRef<[u8]>>(dir: &Path, files: &[(String, T)]) -> std::io::Result<()> {
+/// it, then renamed into place, so that an interrupted run leaves no half
+/// set. An existing directory is replaced only if every file in it is one
+/// `replaceable` accepts (an earlier run's output), never a user's other files.
+pub fn write_dir_atomic<T: AsRef<[u8]>>(
+    dir: &Path,
+    files: &[(String, T)],
+    replaceable: impl Fn(&str) -> bool,
+) -> std::io::Result<()> {
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().to_string();
+            if !replaceable(&name) {
+                return Err(std::io::Error::other(format!(
+                    "it holds `{name}`, which this command did not write; choose a new directory"
+                )));
+            }
+        }
+    }
     let parent = match dir.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),

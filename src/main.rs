@@ -705,21 +705,10 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         index.push('\n');
     }
     files.push(("index.txt".into(), index));
-    // Replace only a directory this command wrote before.
-    if let Ok(entries) = std::fs::read_dir(dir) {
-        let foreign = entries.flatten().any(|e| {
-            let name = e.file_name().to_string_lossy().to_string();
-            !(name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm"))
-        });
-        if foreign {
-            eprintln!(
-                "error: `{}` holds other files than programs of asmc resequence; choose a new directory",
-                dir.display()
-            );
-            return ExitCode::FAILURE;
-        }
-    }
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
+    // Replace only a directory of earlier programs.
+    let earlier =
+        |name: &str| name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm");
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, earlier) {
         eprintln!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;
     }
@@ -761,7 +750,9 @@ fn render(path: &str, dir: &Path) -> ExitCode {
         "scene.glb".into(),
         asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
     ));
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files) {
+    // Replace only a directory of earlier pictures.
+    let ours: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, |name| ours.iter().any(|o| o == name)) {
         eprintln!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;
     }
