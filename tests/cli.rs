@@ -528,3 +528,28 @@ fn resequence_lists_sequences_the_robot_cannot_do_and_writes_the_others() {
         "two programs and the index"
     );
 }
+
+#[test]
+fn a_ten_megabyte_line_and_a_hundred_thousand_parts_are_bounded() {
+    let long = format!(
+        "units mm\n// {}\npart P = box(1, 1, 1)\n",
+        "x".repeat(10_000_000)
+    );
+    let out = asmc(&["check", "-"], Some(&long));
+    assert_eq!(out.status.code(), Some(0));
+    let mut many = String::from("units mm\n");
+    for i in 0..100_000 {
+        many.push_str(&format!("part P{i} = box(1, 1, 1)\n"));
+    }
+    let out = asmc(&["check", "-"], Some(&many));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "<stdin>: ok (no program)\n"
+    );
+}

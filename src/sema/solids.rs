@@ -198,6 +198,18 @@ impl<'a> Solids<'a> {
     fn positive(&self, q: &Quantity, what: &str, errors: &mut Vec<SemaError>) -> f64 {
         let before = errors.len();
         let v = self.units.si(q, Kind::LENGTH, errors);
+        // A kilometre bounds every workcell; beyond it floats lose the
+        // millimetre and the 2D Booleans lose their meaning.
+        if errors.len() == before && v > 1e3 {
+            errors.push(SemaError::OutOfRange {
+                what: what.to_string(),
+                bound: "at most 1 km",
+                value: printer::quantity(q),
+                span: q.span,
+                help: "sizes are those of parts in a workcell; check the number and its unit"
+                    .into(),
+            });
+        }
         if errors.len() == before && v <= 0.0 {
             errors.push(SemaError::OutOfRange {
                 what: what.to_string(),

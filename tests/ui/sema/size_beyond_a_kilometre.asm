@@ -1,0 +1,3 @@
+// asmc check
+units mm
+part P = box(1e308, 40, 20)

@@ -1,0 +1,3 @@
+// asmc check
+units mm
+part P = box(NaN, 40, 20)
