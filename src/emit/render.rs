@@ -232,16 +232,7 @@ pub fn constraint_graph_svg(plan: &Plan) -> String {
 
     let mut svg = Svg::new(width, height);
     arrow_marker(&mut svg, "arrow", "#34495e");
-    svg.text(
-        "text",
-        &[
-            ("x", &MARGIN),
-            ("y", &28.0),
-            ("font-size", &15usize),
-            ("font-weight", &"bold"),
-        ],
-        &title,
-    );
+    heading(&mut svg, MARGIN, &title);
     svg.open(
         "g",
         &[
@@ -364,16 +355,7 @@ pub fn assembly_tree_svg(plan: &Plan, budget: usize) -> String {
     let y_of = |depth: usize| TOP + BOX_H / 2.0 + depth as f64 * ROW;
 
     let mut svg = Svg::new(width, height);
-    svg.text(
-        "text",
-        &[
-            ("x", &MARGIN),
-            ("y", &28.0),
-            ("font-size", &15usize),
-            ("font-weight", &"bold"),
-        ],
-        &title,
-    );
+    heading(&mut svg, MARGIN, &title);
     svg.open(
         "g",
         &[
@@ -511,14 +493,9 @@ pub fn top_view_svg(model: &Model, scene: &Scene) -> String {
     let height = (TOP + draw_h + 70.0).max(TOP + legend_h + MARGIN);
 
     let mut svg = Svg::new(width, height);
-    svg.text(
-        "text",
-        &[
-            ("x", &MARGIN),
-            ("y", &28.0),
-            ("font-size", &15usize),
-            ("font-weight", &"bold"),
-        ],
+    heading(
+        &mut svg,
+        MARGIN,
         &format!(
             "Top view of {}: footprints in their final poses",
             model.program.name
@@ -841,14 +818,9 @@ pub fn joints_svg(trajectory: &Trajectory) -> String {
     let t_step = svg::nice_step(span_t, 12.0);
 
     let mut svg = Svg::new(WIDTH, height);
-    svg.text(
-        "text",
-        &[
-            ("x", &LEFT),
-            ("y", &28.0),
-            ("font-size", &15usize),
-            ("font-weight", &"bold"),
-        ],
+    heading(
+        &mut svg,
+        LEFT,
         &format!(
             "Joint motion: {} joints, cycle {duration:.3} s, sampled at {JOINT_RATE} Hz",
             joints.len()
@@ -1106,4 +1078,18 @@ pub fn joints_svg(trajectory: &Trajectory) -> String {
         svg.close();
     }
     svg.finish()
+}
+
+/// A picture's title, in bold at the top.
+fn heading(svg: &mut Svg, x: f64, text: &str) {
+    svg.text(
+        "text",
+        &[
+            ("x", &x),
+            ("y", &28.0),
+            ("font-size", &15usize),
+            ("font-weight", &"bold"),
+        ],
+        text,
+    );
 }
