@@ -12,7 +12,7 @@ use crate::geom::{Scene, Stack, build};
 use crate::kin;
 use crate::sema::model::{Model, Pose, RobotKind};
 use crate::traj::Trajectory;
-use crate::traj::lower::grasp_point;
+use crate::traj::lower::{grasp_point, held_pose};
 use serde_json::{Value, json};
 
 /// A growing binary buffer and the glTF views and accessors into it.
@@ -200,15 +200,7 @@ pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> 
             };
             let pose = if carried {
                 released = true;
-                let (sn, cs) = tool.yaw.sin_cos();
-                Pose {
-                    position: [
-                        tool.position[0] - (cs * g[0] - sn * g[1]),
-                        tool.position[1] - (sn * g[0] + cs * g[1]),
-                        tool.position[2] - g[2],
-                    ],
-                    yaw: tool.yaw,
-                }
+                held_pose(g, tool)
             } else if released || after {
                 final_pose
             } else {

@@ -68,6 +68,19 @@ pub fn grasp_point(local: &Stack) -> [f64; 3] {
     })
 }
 
+/// The pose of a part held at its grasp point `grasp` (part frame) by the tool at `tool`.
+pub fn held_pose(grasp: [f64; 3], tool: &ToolPose) -> Pose {
+    let (s, c) = tool.yaw.sin_cos();
+    Pose {
+        position: [
+            tool.position[0] - (c * grasp[0] - s * grasp[1]),
+            tool.position[1] - (s * grasp[0] + c * grasp[1]),
+            tool.position[2] - grasp[2],
+        ],
+        yaw: tool.yaw,
+    }
+}
+
 /// Lower a checked program whose scene is built.
 pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     let local: Vec<Stack> = model
@@ -187,16 +200,7 @@ impl Lowerer<'_> {
 
     /// The part's pose when the tool is at `tool`.
     fn part_at(&self, part: usize, tool: &ToolPose) -> Pose {
-        let g = self.grasps[part].point;
-        let (s, c) = tool.yaw.sin_cos();
-        Pose {
-            position: [
-                tool.position[0] - (c * g[0] - s * g[1]),
-                tool.position[1] - (s * g[0] + c * g[1]),
-                tool.position[2] - g[2],
-            ],
-            yaw: tool.yaw,
-        }
+        held_pose(self.grasps[part].point, tool)
     }
 
     /// The height the tool travels at: above everything present, with the
