@@ -125,3 +125,46 @@ pub fn compile(
         }
     }
 }
+
+/// Everything the pictures draw, from one check: the model, its scene, its
+/// plan and its compiled trajectory, with the warnings met.
+pub struct Compiled {
+    pub model: sema::Model,
+    pub scene: geom::Scene,
+    pub plan: plan::Plan,
+    pub trajectory: traj::Trajectory,
+}
+
+/// Check, plan and compile a source file, checking it once.
+pub fn plan_and_compile(
+    file: &SourceFile,
+) -> Result<(Compiled, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    let (model, scene, mut diagnostics) =
+        checked_program(file, "the pictures show a `program` planned and compiled")?;
+    let plan = match plan::plan(&model, &scene) {
+        Ok(plan) => plan,
+        Err(errors) => {
+            diagnostics.extend(diagnostics::boxed(errors));
+            return Err(diagnostics);
+        }
+    };
+    match traj::lower(&model, &scene) {
+        Ok(compiled) => {
+            diagnostics.extend(diagnostics::boxed(compiled.warnings));
+            let trajectory = compiled.trajectory;
+            Ok((
+                Compiled {
+                    model,
+                    scene,
+                    plan,
+                    trajectory,
+                },
+                diagnostics,
+            ))
+        }
+        Err(errors) => {
+            diagnostics.extend(diagnostics::boxed(errors));
+            Err(diagnostics)
+        }
+    }
+}

@@ -727,20 +727,16 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
 }
 
 fn render(path: &str, dir: &Path) -> ExitCode {
-    // Planning and compiling check the file alike: the compiler's warnings
-    // include the checker's, so they are the ones shown.
-    let (file, (model, plan, trajectory)) = match load(path, Format::Human, |f| {
-        let (_, plan, _) = asmc::plan(f)?;
-        let (model, trajectory, warnings) = asmc::compile(f)?;
-        Ok(((model, plan, trajectory), warnings))
-    }) {
+    let (file, compiled) = match load(path, Format::Human, asmc::plan_and_compile) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let scene = match asmc::geom::Scene::build(&model) {
-        Ok(scene) => scene,
-        Err(errors) => return report(&file, &diagnostics::boxed(errors), Format::Human),
-    };
+    let asmc::Compiled {
+        model,
+        scene,
+        plan,
+        trajectory,
+    } = compiled;
     let mut files: Vec<(String, Vec<u8>)> =
         asmc::emit::render::render(&model, &plan, &trajectory, &scene)
             .into_iter()

@@ -33,11 +33,6 @@ pub struct Aabb {
 }
 
 impl Aabb {
-    /// Whether the boxes overlap or touch, within `margin`.
-    pub fn meets(&self, other: &Aabb, margin: f64) -> bool {
-        (0..3).all(|i| self.min[i] <= other.max[i] + margin && other.min[i] <= self.max[i] + margin)
-    }
-
     pub fn footprint(&self) -> Rect {
         Rect {
             min: [self.min[0], self.min[1]],

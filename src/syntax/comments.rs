@@ -78,11 +78,6 @@ impl CommentQueue {
 }
 
 impl Comment {
-    /// Whether the comment spans several lines (a block comment with newlines).
-    pub fn is_multiline(&self) -> bool {
-        self.text.contains('\n')
-    }
-
     /// Whether it is a `//` comment, which runs to the end of its line.
     pub fn is_line(&self) -> bool {
         self.text.starts_with("//")
