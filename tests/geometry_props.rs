@@ -34,7 +34,11 @@ fn volume(b: B) -> f64 {
     b.size.iter().product()
 }
 
-const TOL: f64 = 1e-13;
+/// The 2D Booleans agree with closed forms to about 1e-9 relative (a snapped
+/// grid, as in tests/geometry.rs): volumes are compared to 1e-8 of their size.
+fn tol(volume: f64) -> f64 {
+    1e-8 * volume + 1e-15
+}
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
@@ -52,10 +56,11 @@ proptest! {
     fn boolean_volumes_obey_inclusion_exclusion(a in boxes(), b in boxes()) {
         let (sa, sb) = (stack(a), stack(b));
         let common = overlap(a, b, 0) * overlap(a, b, 1) * overlap(a, b, 2);
-        prop_assert!((overlap_volume(&sa, &sb) - common).abs() < TOL);
-        prop_assert!((sa.boolean(&sb, BoolOp::Intersection).volume() - common).abs() < TOL);
-        prop_assert!((sa.boolean(&sb, BoolOp::Union).volume() - (volume(a) + volume(b) - common)).abs() < TOL);
-        prop_assert!((sa.boolean(&sb, BoolOp::Difference).volume() - (volume(a) - common)).abs() < TOL);
+        let whole = tol(volume(a) + volume(b));
+        prop_assert!((overlap_volume(&sa, &sb) - common).abs() < whole);
+        prop_assert!((sa.boolean(&sb, BoolOp::Intersection).volume() - common).abs() < whole);
+        prop_assert!((sa.boolean(&sb, BoolOp::Union).volume() - (volume(a) + volume(b) - common)).abs() < whole);
+        prop_assert!((sa.boolean(&sb, BoolOp::Difference).volume() - (volume(a) - common)).abs() < whole);
     }
 
     #[test]

@@ -100,6 +100,16 @@ impl Region {
         self.0.unsigned_area()
     }
 
+    /// Whether the two regions' boxes are apart, with a gap between them
+    /// (regions that touch along an edge must be merged by the 2D engine):
+    /// then the Booleans are exact without it and its snapping.
+    fn apart(&self, other: &Region) -> bool {
+        match (self.bounds(), other.bounds()) {
+            (Some(a), Some(b)) => !a.meets(&b),
+            _ => true,
+        }
+    }
+
     pub fn union(&self, other: &Region) -> Region {
         if self.0.0.is_empty() {
             return other.clone();
@@ -107,18 +117,23 @@ impl Region {
         if other.0.0.is_empty() {
             return self.clone();
         }
+        if self.apart(other) {
+            let mut polygons = self.0.0.clone();
+            polygons.extend(other.0.0.iter().cloned());
+            return Region(MultiPolygon::new(polygons));
+        }
         Region(self.0.union(&other.0))
     }
 
     pub fn intersection(&self, other: &Region) -> Region {
-        if self.0.0.is_empty() || other.0.0.is_empty() {
+        if self.apart(other) {
             return Region::empty();
         }
         Region(self.0.intersection(&other.0))
     }
 
     pub fn difference(&self, other: &Region) -> Region {
-        if self.0.0.is_empty() || other.0.0.is_empty() {
+        if self.0.0.is_empty() || self.apart(other) {
             return self.clone();
         }
         Region(self.0.difference(&other.0))
