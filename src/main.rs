@@ -2,9 +2,18 @@
 
 use asmc::diagnostics::{self, BoxedDiagnostic, SourceFile, Style};
 use clap::{Parser, Subcommand, ValueEnum};
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::Path;
 use std::process::ExitCode;
+
+/// A line on standard error. A closed or full standard error is no reason to
+/// fail (or to panic, as `eprintln!` would): the line is dropped.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 
 /// A compiler for robotic assembly programs.
 ///
@@ -57,9 +66,9 @@ enum Command {
         /// Draw the feasible assembly tree (cut after `--tree-nodes` nodes).
         #[arg(long)]
         tree: bool,
-        /// The most nodes of the tree to draw.
-        #[arg(long, value_name = "N", default_value_t = 500)]
-        tree_nodes: usize,
+        /// The most nodes of the tree to draw (at most 100 000).
+        #[arg(long, value_name = "N", default_value_t = 500, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+        tree_nodes: u32,
         /// Print a Graphviz DOT graph instead: the constraint graph or the assembly tree.
         #[arg(long, value_enum)]
         dot: Option<Dot>,
@@ -179,8 +188,8 @@ fn main() -> ExitCode {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown cause".into());
-        eprintln!("asmc::E9999\n\n  × internal error: {message}{location}");
-        eprintln!(
+        say!("asmc::E9999\n\n  × internal error: {message}{location}");
+        say!(
             "  help: this is a bug in asmc, not in your program; please report it with the file that caused it"
         );
     }));
@@ -259,6 +268,31 @@ fn style() -> Style {
     }
 }
 
+/// The exit status of a command whose reader stopped early (`| head`): that
+/// of a process ended by SIGPIPE, as the shell reports it; nothing is printed.
+const BROKEN_PIPE: u8 = 141;
+
+/// Write to standard output through a buffer. A reader that stops early ends
+/// the command quietly; any other failure (a full disk) is reported.
+fn to_stdout(
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), ExitCode> {
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    write(&mut out)
+        .and_then(|()| std::io::Write::flush(&mut out))
+        .map_err(|e| output_failed("standard output", &e))
+}
+
+/// The exit code for an output that could not be written, reported.
+fn output_failed(what: &str, e: &std::io::Error) -> ExitCode {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return ExitCode::from(BROKEN_PIPE);
+    }
+    say!("error: cannot write {what}: {e}");
+    ExitCode::FAILURE
+}
+
 /// Read the source, or report why it cannot be read.
 fn read(path: &str, format: Format) -> Result<SourceFile, ExitCode> {
     asmc::io::read_source(path).map_err(|(file, err)| report(&file, &[Box::new(err)], format))
@@ -288,14 +322,17 @@ fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitC
     match format {
         Format::Json => {
             let json = diagnostics::to_json(file, diags);
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&json).unwrap_or_else(|_| "[]".into())
-            );
+            let text = serde_json::to_string_pretty(&json).unwrap_or_else(|_| "[]".into());
+            if let Err(code) = to_stdout(|w| writeln!(w, "{text}")) {
+                return code;
+            }
         }
         Format::Human if !diags.is_empty() => {
-            eprint!("{}", diagnostics::render(file, diags, style()));
-            eprintln!("{}", diagnostics::summary(file, diags));
+            let _ = std::io::Write::write_all(
+                &mut std::io::stderr(),
+                diagnostics::render(file, diags, style()).as_bytes(),
+            );
+            say!("{}", diagnostics::summary(file, diags));
         }
         Format::Human => {}
     }
@@ -316,7 +353,7 @@ fn check(path: &str, format: Format) -> ExitCode {
     let code = report(&file, &diags, format);
     if format == Format::Human && !diagnostics::has_errors(&diags) {
         match model {
-            Some(m) => eprintln!(
+            Some(m) => say!(
                 "{}: ok ({}, {}, robot {} with {})",
                 file.name,
                 diagnostics::plural(m.parts.len(), "part"),
@@ -324,7 +361,7 @@ fn check(path: &str, format: Format) -> ExitCode {
                 m.robot.name,
                 diagnostics::plural(m.robot.joints.len(), "joint")
             ),
-            None => eprintln!("{}: ok (no program)", file.name),
+            None => say!("{}: ok (no program)", file.name),
         }
     }
     code
@@ -343,7 +380,7 @@ fn fmt(path: &str, check: bool, write: bool) -> ExitCode {
         if formatted == file.text {
             return ExitCode::SUCCESS;
         }
-        eprintln!(
+        say!(
             "{} is not in canonical form; run `asmc fmt --write {path}`",
             file.name
         );
@@ -351,19 +388,21 @@ fn fmt(path: &str, check: bool, write: bool) -> ExitCode {
     }
     if write {
         if path == "-" {
-            eprintln!("error: `--write` needs a file, not standard input");
+            say!("error: `--write` needs a file, not standard input");
             return ExitCode::FAILURE;
         }
         if formatted != file.text
             && let Err(e) = asmc::io::write_atomic(Path::new(path), formatted.as_bytes())
         {
-            eprintln!("error: cannot write `{path}`: {e}");
+            say!("error: cannot write `{path}`: {e}");
             return ExitCode::FAILURE;
         }
         return ExitCode::SUCCESS;
     }
-    print!("{formatted}");
-    ExitCode::SUCCESS
+    match to_stdout(|w| w.write_all(formatted.as_bytes())) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(code) => code,
+    }
 }
 
 /// What `asmc plan` prints besides the report.
@@ -373,7 +412,7 @@ struct PlanOutput {
     skip: String,
     all: bool,
     tree: bool,
-    tree_nodes: usize,
+    tree_nodes: u32,
     dot: Option<Dot>,
 }
 
@@ -383,7 +422,6 @@ const SEQUENCE_GUARD: u64 = 1_000_000;
 fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
     use asmc::plan::{enumerate::Walker, graph, report};
     use num_bigint::BigUint;
-    use std::io::Write;
 
     let (_, (_, plan)) = match load(path, format, |f| asmc::plan(f).map(|(m, p, w)| ((m, p), w))) {
         Ok(loaded) => loaded,
@@ -392,20 +430,19 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
     let skip: BigUint = match out.skip.parse() {
         Ok(k) => k,
         Err(_) => {
-            eprintln!("error: `--skip {}` is not a whole number", out.skip);
+            say!("error: `--skip {}` is not a whole number", out.skip);
             return ExitCode::from(2);
         }
     };
-    let stdout = std::io::stdout();
-    let mut w = std::io::BufWriter::new(stdout.lock());
-    let result = (|| -> std::io::Result<ExitCode> {
+    let mut code = ExitCode::SUCCESS;
+    let written = to_stdout(|w| {
         if let Some(dot) = out.dot {
             let text = match dot {
                 Dot::Graph => graph::constraint_graph_dot(&plan),
-                Dot::Tree => graph::assembly_tree_dot(&plan, out.tree_nodes),
+                Dot::Tree => graph::assembly_tree_dot(&plan, out.tree_nodes as usize),
             };
             w.write_all(text.as_bytes())?;
-            return Ok(ExitCode::SUCCESS);
+            return Ok(());
         }
         if out.sequences {
             let total = &plan.counts.sequences;
@@ -415,15 +452,21 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
                 BigUint::ZERO
             };
             if out.limit.is_none() && !out.all && remaining > BigUint::from(SEQUENCE_GUARD) {
-                eprintln!(
+                say!(
                     "error: the assembly has {total} feasible sequences; listing {remaining} of them would not end soon"
                 );
-                eprintln!(
-                    "  help: choose a window with `--limit N` (and `--skip K`), or pass `--all`"
-                );
-                return Ok(ExitCode::FAILURE);
+                say!("  help: choose a window with `--limit N` (and `--skip K`), or pass `--all`");
+                code = ExitCode::FAILURE;
+                return Ok(());
             }
-            let mut walk = Walker::starting_at(&plan.poset, &skip);
+            if remaining == BigUint::ZERO {
+                return Ok(());
+            }
+            let Ok(mut walk) = Walker::starting_at(&plan.poset, &skip) else {
+                say!("error: the order is too wide to count, so `--skip` cannot jump");
+                code = ExitCode::FAILURE;
+                return Ok(());
+            };
             let mut number = skip + 1u32;
             let mut printed = 0u64;
             while out.limit.is_none_or(|l| printed < l) {
@@ -438,7 +481,7 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
                 number += 1u32;
                 printed += 1;
             }
-            return Ok(ExitCode::SUCCESS);
+            return Ok(());
         }
         match format {
             Format::Json => {
@@ -449,26 +492,23 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
                 w.write_all(report::text(&plan).as_bytes())?;
                 if out.tree {
                     writeln!(w)?;
-                    w.write_all(graph::assembly_tree_text(&plan, out.tree_nodes).as_bytes())?;
+                    w.write_all(
+                        graph::assembly_tree_text(&plan, out.tree_nodes as usize).as_bytes(),
+                    )?;
                 }
             }
         }
-        Ok(ExitCode::SUCCESS)
-    })();
-    match result.and_then(|code| w.flush().map(|_| code)) {
-        Ok(code) => code,
-        // A reader that stops early (`| head`) is not an error.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: cannot write the output: {e}");
-            ExitCode::FAILURE
-        }
+        Ok(())
+    });
+    match written {
+        Ok(()) => code,
+        Err(code) => code,
     }
 }
 
 fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> ExitCode {
     if !(rate.is_finite() && rate > 0.0 && rate <= 100_000.0) {
-        eprintln!(
+        say!(
             "error: `--rate {rate}` must be a positive number of samples per second, at most 100000"
         );
         return ExitCode::from(2);
@@ -477,40 +517,50 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
         Some("json") => true,
         Some("csv") | None => false,
         Some(other) => {
-            eprintln!("error: the output must end in `.csv` or `.json`, not `.{other}`");
+            say!("error: the output must end in `.csv` or `.json`, not `.{other}`");
             return ExitCode::from(2);
         }
     };
-    let (_, trajectory) = match load(path, Format::Human, |f| {
-        asmc::compile(f).map(|(_, t, w)| (t, w))
+    let (file, (model, trajectory)) = match load(path, Format::Human, |f| {
+        asmc::compile(f).map(|(m, t, w)| ((m, t), w))
     }) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let samples = trajectory.sample(rate);
-    let text = if json {
-        let ros = asmc::emit::trajectory::ros(&trajectory, &samples);
-        serde_json::to_string(&ros).unwrap_or_default() + "\n"
-    } else {
-        asmc::emit::trajectory::csv(&trajectory, &samples, derivatives)
+    // The samples are bounded before any is computed, then streamed.
+    let count = match trajectory.samples_within_limit(rate, model.program.head) {
+        Ok(count) => count,
+        Err(e) => return report(&file, &diagnostics::boxed(vec![e]), Format::Human),
+    };
+    let write = |w: &mut dyn Write| {
+        let samples = trajectory.samples(rate);
+        if json {
+            asmc::emit::trajectory::write_ros(w, &trajectory, samples)
+        } else {
+            asmc::emit::trajectory::write_csv(w, &trajectory, samples, derivatives)
+        }
     };
     match output {
         Some(out) => {
-            if let Err(e) = asmc::io::write_atomic(out, text.as_bytes()) {
-                eprintln!("error: cannot write `{}`: {e}", out.display());
-                return ExitCode::FAILURE;
+            let mut text = Vec::new();
+            let written = write(&mut text).and_then(|()| asmc::io::write_atomic(out, &text));
+            if let Err(e) = written {
+                return output_failed(&format!("`{}`", out.display()), &e);
             }
         }
-        None => print!("{text}"),
+        None => {
+            if let Err(code) = to_stdout(write) {
+                return code;
+            }
+        }
     }
     for (task, seconds) in trajectory.task_times() {
-        eprintln!("{task:>12}  {seconds:8.3} s");
+        say!("{task:>12}  {seconds:8.3} s");
     }
-    eprintln!(
-        "{:>12}  {:8.3} s  ({} samples at {rate} Hz)",
+    say!(
+        "{:>12}  {:8.3} s  ({count} samples at {rate} Hz)",
         "cycle",
         trajectory.duration(),
-        samples.len()
     );
     ExitCode::SUCCESS
 }
@@ -540,11 +590,13 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     };
     let total = plan.counts.sequences.clone();
     if options.count {
-        println!("{total}");
-        return ExitCode::SUCCESS;
+        return match to_stdout(|w| writeln!(w, "{total}")) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(code) => code,
+        };
     }
     let Some(dir) = output else {
-        eprintln!("error: `-o DIR` is needed to write programs");
+        say!("error: `-o DIR` is needed to write programs");
         return ExitCode::from(2);
     };
     let ast = match asmc::syntax::parse(&file.text) {
@@ -554,7 +606,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     let skip: BigUint = match options.skip.parse() {
         Ok(k) => k,
         Err(_) => {
-            eprintln!("error: `--skip {}` is not a whole number", options.skip);
+            say!("error: `--skip {}` is not a whole number", options.skip);
             return ExitCode::from(2);
         }
     };
@@ -568,7 +620,10 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
             .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
             .collect();
         let order = asmc::reseq::larger_first(&plan, &volumes);
-        let number = rank::<u128>(&plan.poset, &order).map_or(BigUint::ZERO, |r| r + 1u32);
+        let number = match rank(&plan.poset, &order) {
+            Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
+            Err(_) => BigUint::ZERO,
+        };
         chosen.push((number, order));
         method = "larger parts first (by volume), ties by the taught order".into();
     } else {
@@ -583,10 +638,10 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
             && !options.all
             && remaining > BigUint::from(PROGRAM_GUARD)
         {
-            eprintln!(
+            say!(
                 "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
             );
-            eprintln!(
+            say!(
                 "  help: choose a window with `--limit N` (and `--skip K`), `--best K`, or pass `--all`"
             );
             return ExitCode::FAILURE;
@@ -596,9 +651,14 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
             (None, Some(l)) => l,
             (None, None) => u64::MAX,
         };
-        let mut walk = Walker::starting_at(&plan.poset, &skip);
+        let mut walk = match Walker::starting_at(&plan.poset, &skip) {
+            Ok(walk) if remaining > BigUint::ZERO => Some(walk),
+            _ => None,
+        };
         let mut number = skip + 1u32;
-        while (chosen.len() as u64) < limit {
+        while let Some(walk) = walk.as_mut()
+            && (chosen.len() as u64) < limit
+        {
             let Some(order) = walk.next_sequence() else {
                 break;
             };
@@ -647,7 +707,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         })
     };
     if progress {
-        eprintln!();
+        say!();
     }
     // A worker that panicked has been reported by the hook; nothing is written.
     let Ok(results) = joined.into_iter().collect::<Result<Vec<Vec<_>>, _>>() else {
@@ -709,10 +769,10 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     let earlier =
         |name: &str| name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm");
     if let Err(e) = asmc::io::write_dir_atomic(dir, &files, earlier) {
-        eprintln!("error: cannot write `{}`: {e}", dir.display());
+        say!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;
     }
-    eprintln!(
+    say!(
         "{}: {} of {total} feasible programs written to {}{}",
         file.name,
         programs.len(),
@@ -749,11 +809,11 @@ fn render(path: &str, dir: &Path) -> ExitCode {
     // Replace only a directory of earlier pictures.
     let ours: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
     if let Err(e) = asmc::io::write_dir_atomic(dir, &files, |name| ours.iter().any(|o| o == name)) {
-        eprintln!("error: cannot write `{}`: {e}", dir.display());
+        say!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;
     }
     let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
-    eprintln!(
+    say!(
         "{}: {} written to {}",
         file.name,
         names.join(", "),

@@ -553,3 +553,102 @@ fn a_ten_megabyte_line_and_a_hundred_thousand_parts_are_bounded() {
         "<stdin>: ok (no program)\n"
     );
 }
+
+/// Run `asmc` with its standard output read for one line and then closed, as
+/// `asmc … | head -1` does; returns the exit code and standard error.
+fn closed_after_one_line(args: &[&str]) -> (Option<i32>, String) {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("NO_COLOR", "1")
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("asmc starts");
+    let mut reader = std::io::BufReader::new(child.stdout.take().expect("stdout is piped"));
+    let mut line = String::new();
+    reader.read_line(&mut line).expect("a first line");
+    drop(reader);
+    let out = child.wait_with_output().expect("asmc finishes");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn a_reader_that_stops_early_ends_the_command_quietly_with_status_141() {
+    // Large outputs, so that the pipe is closed while asmc still writes.
+    let dir = scratch("closed_pipe");
+    let big = dir.join("big.asm");
+    let mut text = std::fs::read_to_string("examples/pendulum.asm").expect("the pendulum");
+    for i in 0..20_000 {
+        text.push_str(&format!("part Filler{i} = box(1 mm, 1 mm, 1 mm)\n"));
+    }
+    std::fs::write(&big, &text).expect("written");
+    let big = big.to_str().expect("a UTF-8 path");
+    for args in [
+        vec!["fmt", big],
+        vec!["compile", "examples/pendulum.asm", "--rate", "1000"],
+        vec!["plan", "examples/worst7.asm", "--sequences", "--all"],
+        vec!["check", "--format", "json", big],
+    ] {
+        let (code, stderr) = closed_after_one_line(&args);
+        assert_eq!(code, Some(141), "{args:?}: {stderr}");
+        assert!(!stderr.contains("E9999"), "{args:?}: {stderr}");
+        assert!(!stderr.contains("Broken pipe"), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn a_full_disk_is_reported_and_a_full_standard_error_is_no_crash() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // not on this system
+    };
+    let out = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["resequence", "examples/pendulum.asm", "--count"])
+        .stdout(full.try_clone().expect("a second handle"))
+        .output()
+        .expect("asmc runs");
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("cannot write standard output"), "{stderr}");
+    assert!(!stderr.contains("E9999"), "{stderr}");
+    // Standard error on a full disk: the diagnostics are lost, the exit code is not.
+    for (args, code) in [
+        (vec!["check", "examples/sample4.asm"], 0),
+        (vec!["check", "tests/ui/sema/vmax_too_small.asm"], 1),
+        (
+            vec!["compile", "examples/sample4.asm", "-o", "/dev/null"],
+            0,
+        ),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_asmc"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(&args)
+            .stderr(full.try_clone().expect("a second handle"))
+            .output()
+            .expect("asmc runs");
+        assert_eq!(out.status.code(), Some(code), "{args:?}");
+    }
+}
+
+#[test]
+fn tree_nodes_beyond_a_hundred_thousand_are_refused_before_any_work() {
+    let out = asmc(
+        &[
+            "plan",
+            "examples/worst7.asm",
+            "--dot",
+            "tree",
+            "--tree-nodes",
+            "100000000",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("100000"));
+}

@@ -171,13 +171,52 @@ fn skipping_lands_on_the_same_sequences_as_walking() {
     let p = plan("pendulum");
     let all = sequences(&p);
     for k in [0u32, 1, 19, 500, 819, 839, 840] {
-        let mut walk = Extensions::<u128>::starting_at(&p.poset, &BigUint::from(k));
+        let mut walk = Extensions::<u128>::starting_at(&p.poset, &BigUint::from(k)).unwrap();
         let first = walk.next_sequence().map(|o| p.sequence_text(o));
         let expected = all
             .get(k as usize)
             .map(|l| l.splitn(4, ' ').nth(3).unwrap_or("").to_string());
         assert_eq!(first, expected, "skip {k}");
     }
+}
+
+/// The `k`-th (0-based) permutation of `0..n` in lexicographic order, by the
+/// factorial number system: the sequences of `n` independent parts.
+fn unrank_permutation(n: usize, mut k: BigUint) -> Vec<usize> {
+    let mut items: Vec<usize> = (0..n).collect();
+    let mut out = Vec::new();
+    for i in (1..=n).rev() {
+        let f: BigUint = (1..i as u32).map(BigUint::from).product();
+        let q = &k / &f;
+        k %= &f;
+        let q: usize = q.try_into().expect("a small index");
+        out.push(items.remove(q));
+    }
+    out
+}
+
+#[test]
+fn skipping_into_many_independent_parts_costs_what_counting_does() {
+    // 200 independent parts: 200! sequences (375 digits). Skipping used to
+    // memoise completions over the 2^200 downsets; it counts by multinomials now.
+    let poset = Poset::new(200, &[]);
+    let first = Extensions::<asmc::plan::poset::Wide>::starting_at(&poset, &BigUint::ZERO)
+        .unwrap()
+        .next_sequence()
+        .map(<[usize]>::to_vec);
+    assert_eq!(first, Some((0..200).collect::<Vec<_>>()));
+    // 30 parts, far into their 30! = 265252859812191058636308480000000 orders.
+    let poset = Poset::new(30, &[]);
+    let k: BigUint = "123456789012345678901234567890".parse().unwrap();
+    let mut walk = Extensions::<u128>::starting_at(&poset, &k).unwrap();
+    let found = walk.next_sequence().map(<[usize]>::to_vec);
+    let expected = unrank_permutation(30, k.clone());
+    assert_eq!(found.as_deref(), Some(expected.as_slice()));
+    assert_eq!(asmc::plan::enumerate::rank(&poset, &expected), Ok(Some(k)));
+    // Past the last sequence: nothing, at once.
+    let factorial: BigUint = (1..=30u32).map(BigUint::from).product();
+    let mut past = Extensions::<u128>::starting_at(&poset, &factorial).unwrap();
+    assert_eq!(past.next_sequence(), None);
 }
 
 #[test]

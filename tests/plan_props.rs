@@ -74,7 +74,7 @@ proptest! {
         while let Some(s) = walk.next_sequence() {
             all.push(s.to_vec());
         }
-        let mut from_k = Extensions::<u128>::starting_at(&poset, &BigUint::from(k));
+        let mut from_k = Extensions::<u128>::starting_at(&poset, &BigUint::from(k)).unwrap();
         prop_assert_eq!(from_k.next_sequence().map(<[usize]>::to_vec), all.get(k).cloned());
     }
 

@@ -146,10 +146,7 @@ fn the_larger_first_rule_gives_the_thesis_pendulum_order() {
         "Table => Splate1 => Shaft => Lever => Spacer1 => Spacer2 => Spiece => Spacer3 => Spacer4 => Splate2"
     );
     // It is sequence 805 of the 840.
-    assert_eq!(
-        rank::<u128>(&plan.poset, &order),
-        Some(BigUint::from(804u32))
-    );
+    assert_eq!(rank(&plan.poset, &order), Ok(Some(BigUint::from(804u32))));
 }
 
 #[test]

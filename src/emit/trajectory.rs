@@ -21,24 +21,38 @@ fn field(text: &str) -> String {
     }
 }
 
-/// CSV: a header naming each column with its unit, one row per sample.
-pub fn csv(trajectory: &Trajectory, samples: &[Sample], derivatives: bool) -> String {
+/// CSV: a header naming each column with its unit, one row per sample,
+/// written as the samples come (a file of any length in constant memory).
+pub fn write_csv<W: std::io::Write + ?Sized>(
+    out: &mut W,
+    trajectory: &Trajectory,
+    samples: impl IntoIterator<Item = Sample>,
+    derivatives: bool,
+) -> std::io::Result<()> {
     let joints = &trajectory.robot.joints;
-    let mut out = String::from("time [s]");
+    let mut line = String::from("time [s]");
     for (k, j) in joints.iter().enumerate() {
-        write!(out, ",{} [{}]", j.name, units(trajectory, k).0).ok();
+        write!(line, ",{} [{}]", j.name, units(trajectory, k).0).ok();
     }
     if derivatives {
         for (k, j) in joints.iter().enumerate() {
-            write!(out, ",{} velocity [{}]", j.name, units(trajectory, k).1).ok();
+            write!(line, ",{} velocity [{}]", j.name, units(trajectory, k).1).ok();
         }
         for (k, j) in joints.iter().enumerate() {
-            write!(out, ",{} acceleration [{}]", j.name, units(trajectory, k).2).ok();
+            write!(
+                line,
+                ",{} acceleration [{}]",
+                j.name,
+                units(trajectory, k).2
+            )
+            .ok();
         }
     }
-    out.push_str(",gripper,task,operation\n");
+    line.push_str(",gripper,task,operation\n");
+    out.write_all(line.as_bytes())?;
     for s in samples {
-        write!(out, "{:.6}", s.time).ok();
+        line.clear();
+        write!(line, "{:.6}", s.time).ok();
         let mut columns: Vec<&f64> = s.positions.iter().collect();
         if derivatives {
             columns.extend(&s.velocities);
@@ -56,18 +70,27 @@ pub fn csv(trajectory: &Trajectory, samples: &[Sample], derivatives: bool) -> St
             } else {
                 text
             };
-            write!(out, ",{text}").ok();
+            write!(line, ",{text}").ok();
         }
         writeln!(
-            out,
+            line,
             ",{},{},{}",
             if s.closed { "closed" } else { "open" },
             field(&s.task),
             field(&s.step)
         )
         .ok();
+        out.write_all(line.as_bytes())?;
     }
-    out
+    Ok(())
+}
+
+/// The whole CSV as text (see [`write_csv`]).
+pub fn csv(trajectory: &Trajectory, samples: &[Sample], derivatives: bool) -> String {
+    let mut out = Vec::new();
+    write_csv(&mut out, trajectory, samples.iter().cloned(), derivatives)
+        .expect("writing to memory does not fail");
+    String::from_utf8(out).expect("the CSV is UTF-8")
 }
 
 /// `builtin_interfaces/Duration`.
@@ -101,22 +124,46 @@ pub fn duration(seconds: f64) -> Duration {
     }
 }
 
+fn point(s: &Sample) -> Point {
+    Point {
+        positions: s.positions.clone(),
+        velocities: s.velocities.clone(),
+        accelerations: s.accelerations.clone(),
+        time_from_start: duration(s.time),
+    }
+}
+
+fn joint_names(trajectory: &Trajectory) -> Vec<String> {
+    trajectory
+        .robot
+        .joints
+        .iter()
+        .map(|j| j.name.clone())
+        .collect()
+}
+
 pub fn ros(trajectory: &Trajectory, samples: &[Sample]) -> JointTrajectory {
     JointTrajectory {
-        joint_names: trajectory
-            .robot
-            .joints
-            .iter()
-            .map(|j| j.name.clone())
-            .collect(),
-        points: samples
-            .iter()
-            .map(|s| Point {
-                positions: s.positions.clone(),
-                velocities: s.velocities.clone(),
-                accelerations: s.accelerations.clone(),
-                time_from_start: duration(s.time),
-            })
-            .collect(),
+        joint_names: joint_names(trajectory),
+        points: samples.iter().map(point).collect(),
     }
+}
+
+/// The `JointTrajectory` as compact JSON and a newline, written point by
+/// point as the samples come: the same bytes as serializing [`ros`] whole.
+pub fn write_ros<W: std::io::Write + ?Sized>(
+    out: &mut W,
+    trajectory: &Trajectory,
+    samples: impl IntoIterator<Item = Sample>,
+) -> std::io::Result<()> {
+    out.write_all(b"{\"joint_names\":")?;
+    serde_json::to_writer(&mut *out, &joint_names(trajectory))?;
+    out.write_all(b",\"points\":[")?;
+    for (i, s) in samples.into_iter().enumerate() {
+        if i > 0 {
+            out.write_all(b",")?;
+        }
+        serde_json::to_writer(&mut *out, &point(&s))?;
+    }
+    out.write_all(b"]}\n")
 }

@@ -4,7 +4,7 @@
 
 use super::poset::{Bits, Poset, Wide, masks};
 use num_bigint::BigUint;
-use num_traits::{One, Zero};
+use num_traits::One;
 use std::collections::HashMap;
 
 type Map<K, V> = HashMap<K, V, foldhash::fast::FixedState>;
@@ -248,43 +248,16 @@ pub fn binomial(n: u64, k: u64) -> BigUint {
     out
 }
 
-/// The number of ways to complete each downset to a full sequence, memoised:
-/// what `--skip` needs to jump over whole subtrees of the assembly tree.
-pub struct Completions<B: Bits> {
-    masks: Vec<B>,
-    full: usize,
-    memo: Map<B, BigUint>,
-}
-
-impl<B: Bits> Completions<B> {
-    pub fn new(poset: &Poset) -> Completions<B> {
-        Completions {
-            masks: masks(poset),
-            full: poset.len(),
-            memo: Map::default(),
-        }
+/// The number of sequences that complete a downset: the linear extensions of
+/// the elements not yet `placed`, counted by the splitting counter (so that
+/// `--skip` and ranks cost what counting the order costs, whatever its size).
+pub fn completions(poset: &Poset, placed: impl Fn(usize) -> bool) -> Result<BigUint, TooWide> {
+    let rest: Vec<usize> = (0..poset.len()).filter(|&x| !placed(x)).collect();
+    if rest.len() <= 1 {
+        return Ok(BigUint::one());
     }
-
-    /// Linear extensions of the elements not in `placed` (a downset of `size`).
-    pub fn from(&mut self, placed: &B, size: usize) -> BigUint {
-        if size == self.full {
-            return BigUint::one();
-        }
-        if let Some(c) = self.memo.get(placed) {
-            return c.clone();
-        }
-        let mut total = BigUint::zero();
-        for x in 0..self.masks.len() {
-            if placed.contains(x) || !self.masks[x].is_subset(placed) {
-                continue;
-            }
-            let mut next = placed.clone();
-            next.insert(x);
-            total += self.from(&next, size + 1);
-        }
-        self.memo.insert(placed.clone(), total.clone());
-        total
-    }
+    let mut largest = 0;
+    count_order(&poset.restrict(&rest), &mut largest).map(|(sequences, _)| sequences)
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! index (the order of the thesis' Appendix A: sequence 1 is the taught
 //! order), in memory linear in the number of parts.
 
-use super::count::Completions;
+use super::count::{TooWide, completions};
 use super::poset::{Bits, Poset, Wide, masks, successors};
 use num_bigint::BigUint;
 
@@ -61,21 +61,21 @@ impl<B: Bits> Extensions<B> {
 
     /// The sequences from the `skip`-th (0-based) on, reached without walking
     /// the ones before: whole subtrees are jumped by counting their leaves.
-    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Extensions<B> {
-        let n = poset.len();
+    /// Nothing is counted when nothing is skipped, and counting stops as soon
+    /// as the rest of the skip is zero (the first leaf below is the one).
+    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Result<Extensions<B>, TooWide> {
         let mut walk = Extensions::<B>::start(poset);
-        let mut completions = Completions::<B>::new(poset);
         let mut left = skip.clone();
-        while walk.order.len() < n {
+        while left != BigUint::ZERO {
             let depth = walk.order.len();
             let Some(x) = walk.untried[depth].lowest() else {
                 // `skip` is beyond the last sequence.
                 walk.done = true;
-                return walk;
+                return Ok(walk);
             };
             walk.untried[depth].remove(x);
             walk.placed.insert(x);
-            let below = completions.from(&walk.placed, depth + 1);
+            let below = completions(poset, |y| walk.placed.contains(y))?;
             walk.placed.remove(x);
             if left < below {
                 walk.place(x);
@@ -83,8 +83,8 @@ impl<B: Bits> Extensions<B> {
                 left -= below;
             }
         }
-        walk.pending = true;
-        walk
+        walk.descend();
+        Ok(walk)
     }
 
     /// Append `x` (available, already removed from the untried set).
@@ -170,12 +170,12 @@ pub enum Walker {
 
 impl Walker {
     /// The sequences from the `skip`-th (0-based) on.
-    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Walker {
-        if poset.len() <= 128 {
-            Walker::Narrow(Extensions::starting_at(poset, skip))
+    pub fn starting_at(poset: &Poset, skip: &BigUint) -> Result<Walker, TooWide> {
+        Ok(if poset.len() <= 128 {
+            Walker::Narrow(Extensions::starting_at(poset, skip)?)
         } else {
-            Walker::Wide(Extensions::starting_at(poset, skip))
-        }
+            Walker::Wide(Extensions::starting_at(poset, skip)?)
+        })
     }
 
     pub fn next_sequence(&mut self) -> Option<&[usize]> {
@@ -188,26 +188,22 @@ impl Walker {
 
 /// The 0-based position of `order` in the lexicographic list of sequences:
 /// how many sequences come before it (each smaller choice at each step
-/// contributes the number of its completions). `None` if it is not one.
-pub fn rank<B: Bits>(poset: &Poset, order: &[usize]) -> Option<BigUint> {
+/// contributes the number of its completions). `Ok(None)` if it is not one.
+pub fn rank(poset: &Poset, order: &[usize]) -> Result<Option<BigUint>, TooWide> {
     if !poset.is_linear_extension(order) {
-        return None;
+        return Ok(None);
     }
-    let masks: Vec<B> = masks(poset);
-    let mut completions = Completions::<B>::new(poset);
-    let mut placed = B::empty(poset.len());
+    let mut placed = vec![false; poset.len()];
     let mut before = BigUint::ZERO;
-    for (depth, &x) in order.iter().enumerate() {
-        for (y, mask) in masks.iter().enumerate().take(x) {
-            if !placed.contains(y) && mask.is_subset(&placed) {
-                let mut with = placed.clone();
-                with.insert(y);
-                before += completions.from(&with, depth + 1);
+    for &x in order {
+        for y in 0..x {
+            if !placed[y] && poset.preds[y].iter().all(|&p| placed[p]) {
+                before += completions(poset, |z| z == y || placed[z])?;
             }
         }
-        placed.insert(x);
+        placed[x] = true;
     }
-    Some(before)
+    Ok(Some(before))
 }
 
 #[cfg(test)]
@@ -244,7 +240,7 @@ mod tests {
         let poset = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
         let every = all(&poset);
         for k in 0..6u32 {
-            let mut walk = Extensions::<u128>::starting_at(&poset, &BigUint::from(k));
+            let mut walk = Extensions::<u128>::starting_at(&poset, &BigUint::from(k)).unwrap();
             let rest: Vec<Vec<usize>> =
                 std::iter::from_fn(|| walk.next_sequence().map(<[usize]>::to_vec)).collect();
             assert_eq!(rest, every[(k as usize).min(5)..].to_vec(), "skip {k}");
@@ -255,9 +251,9 @@ mod tests {
     fn rank_inverts_the_enumeration() {
         let poset = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
         for (k, s) in all(&poset).iter().enumerate() {
-            assert_eq!(rank::<u128>(&poset, s), Some(BigUint::from(k)));
+            assert_eq!(rank(&poset, s), Ok(Some(BigUint::from(k))));
         }
-        assert_eq!(rank::<u128>(&poset, &[2, 0, 1, 3]), None);
+        assert_eq!(rank(&poset, &[2, 0, 1, 3]), Ok(None));
     }
 
     #[test]

@@ -194,6 +194,7 @@ pub fn analyse(file: &File) -> Analysis {
                     cell: prog.cell.name.clone(),
                     tasks: checked.tasks,
                     span: prog.span,
+                    head: prog.name.span.to(prog.cell.span),
                 },
             })
         })(),

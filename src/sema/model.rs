@@ -211,6 +211,8 @@ pub struct Program {
     /// One task per part, in the taught order: `tasks[i]` places `PartId(i)`.
     pub tasks: Vec<Task>,
     pub span: Span,
+    /// `NAME on CELL`: where a diagnostic about the whole program points.
+    pub head: Span,
 }
 
 /// An assembly task (AT): the operations that pick and place one part.

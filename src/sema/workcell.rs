@@ -232,6 +232,36 @@ fn joint_kind(kind: JointKind, per_second: u8) -> Kind {
     }
 }
 
+/// The longest gripper actuation accepted, seconds.
+const MAX_ACTUATION: f64 = 60.0;
+
+/// The sane interval of a joint's limit of the given order (1 velocity,
+/// 2 acceleration, 3 jerk) in SI units, and how it reads. Outside it a
+/// trajectory would take days (and its file terabytes) or no joint could follow.
+fn sane_limit(kind: JointKind, order: u8) -> (f64, f64, &'static str) {
+    let degree = std::f64::consts::PI / 180.0;
+    match (kind, order) {
+        (JointKind::Prismatic, 1) => (1e-5, 100.0, "from 0.01 mm/s to 100 m/s"),
+        (JointKind::Prismatic, 2) => (1e-5, 1e4, "from 0.01 mm/s2 to 10 km/s2"),
+        (JointKind::Prismatic, _) => (1e-5, 1e7, "from 0.01 mm/s3 to 10 000 km/s3"),
+        (JointKind::Revolute, 1) => (
+            0.01 * degree,
+            36e3 * degree,
+            "from 0.01 deg/s to 36 000 deg/s",
+        ),
+        (JointKind::Revolute, 2) => (
+            0.01 * degree,
+            1e6 * degree,
+            "from 0.01 deg/s2 to 1 000 000 deg/s2",
+        ),
+        (JointKind::Revolute, _) => (
+            0.01 * degree,
+            1e8 * degree,
+            "from 0.01 deg/s3 to 100 000 000 deg/s3",
+        ),
+    }
+}
+
 fn check_gripper(
     name: &ast::Ident,
     props: &[GripperProp],
@@ -279,10 +309,14 @@ fn check_gripper(
                 }
                 let before = errors.len();
                 let t = units.si(q, Kind::TIME, errors);
-                if errors.len() == before && t < 0.0 {
+                if errors.len() == before && !(0.0..=MAX_ACTUATION).contains(&t) {
                     errors.push(SemaError::OutOfRange {
                         what: "the actuation time".into(),
-                        bound: "zero or more",
+                        bound: if t < 0.0 {
+                            "zero or more"
+                        } else {
+                            "at most 60 s"
+                        },
                         value: printer::quantity(q),
                         span: q.span,
                         help: "the time the jaws take to close or open, e.g. `actuation 0.2 s`"
@@ -542,13 +576,30 @@ fn check_joint(j: &ast::Joint, span: Span, units: &Units, errors: &mut Vec<SemaE
                 }
                 let before = errors.len();
                 let v = units.si(value, joint_kind(j.kind, order), errors);
-                if errors.len() == before && v <= 0.0 {
+                let (lo, hi, sane) = sane_limit(j.kind, order);
+                let bound = if errors.len() > before {
+                    None
+                } else if v <= 0.0 {
+                    Some((
+                        "positive",
+                        "a limit is the largest magnitude allowed, greater than zero",
+                    ))
+                } else if !(lo * (1.0 - 1e-9)..=hi * (1.0 + 1e-9)).contains(&v) {
+                    // (the tolerance lets the bounds themselves through their unit conversion)
+                    Some((
+                        sane,
+                        "a limit below this would make one move last for days, one above it is no robot's; give the joint's data-sheet value",
+                    ))
+                } else {
+                    None
+                };
+                if let Some((bound, help)) = bound {
                     errors.push(SemaError::OutOfRange {
                         what: format!("`{}` of the joint `{}`", kind.keyword(), j.name.name),
-                        bound: "positive",
+                        bound,
                         value: printer::quantity(value),
                         span: value.span,
-                        help: "a limit is the largest magnitude allowed, greater than zero".into(),
+                        help: help.into(),
                     });
                 }
                 limits[index] = Some((v, *span));

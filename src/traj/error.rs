@@ -122,4 +122,35 @@ pub enum KinError {
         #[label("along +z")]
         span: Span,
     },
+
+    #[error("the cycle passes {limit} at `{step}`")]
+    #[diagnostic(
+        code(asmc::E0309),
+        help(
+            "the joints' `vmax` and `amax` (or the gripper's `actuation`) make the motion this slow; a compiled cycle is limited to 24 h"
+        )
+    )]
+    CycleTooLong {
+        step: String,
+        limit: &'static str,
+        #[label("the cycle is {elapsed} long after this operation")]
+        span: Span,
+        elapsed: String,
+    },
+
+    #[error("sampling the {cycle} cycle at {rate} Hz gives {samples} samples, more than {limit}")]
+    #[diagnostic(
+        code(asmc::E0310),
+        help(
+            "lower the sampling rate with `--rate HZ`: a trajectory file holds at most {limit} samples"
+        )
+    )]
+    TooManySamples {
+        cycle: String,
+        rate: String,
+        samples: u64,
+        limit: u64,
+        #[label("this program's cycle")]
+        span: Span,
+    },
 }

@@ -81,6 +81,9 @@ pub fn held_pose(grasp: [f64; 3], tool: &ToolPose) -> Pose {
     }
 }
 
+/// The longest cycle compiled, seconds (24 h).
+pub const MAX_CYCLE: f64 = 86_400.0;
+
 /// Lower a checked program whose scene is built.
 pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     let local: Vec<Stack> = model
@@ -125,13 +128,14 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
         task: String::new(),
         obstacles: None,
         warned_at: None,
+        elapsed: 0.0,
     };
     for task in &model.program.tasks {
         l.task = task.label.clone();
         let part = task.part.0;
         for op in &task.ops {
             // One diagnostic: after a failed step, the rest would be guesswork.
-            if l.operation(part, &op.kind, op.span).is_none() {
+            if l.operation(part, &op.kind, op.span).is_none() || l.too_long(op.span).is_none() {
                 break;
             }
         }
@@ -143,6 +147,7 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
         l.task = "home".into();
         let home = model.robot.home.clone();
         l.joint_to(home, "return home".into());
+        l.too_long(model.program.span);
     }
     if !l.errors.is_empty() {
         return Err(l.errors);
@@ -177,6 +182,8 @@ struct Lowerer<'a> {
     obstacles: Option<Vec<(String, Pieces)>>,
     /// The operation last warned of being near a singularity.
     warned_at: Option<u32>,
+    /// The duration of the segments so far, seconds.
+    elapsed: f64,
 }
 
 impl Lowerer<'_> {
@@ -429,7 +436,27 @@ impl Lowerer<'_> {
         self.push(Motion::Dwell, q, duration, step);
     }
 
+    /// A cycle over [`MAX_CYCLE`] is refused at the operation that passes it:
+    /// the samples of a trajectory are bounded by its duration.
+    fn too_long(&mut self, span: Span) -> Option<()> {
+        if self.elapsed <= MAX_CYCLE {
+            return Some(());
+        }
+        let step = self
+            .segments
+            .last()
+            .map_or(String::new(), |s| s.step.clone());
+        self.errors.push(KinError::CycleTooLong {
+            step,
+            limit: "24 h (86 400 s)",
+            span,
+            elapsed: format!("{:.0} s", self.elapsed),
+        });
+        None
+    }
+
     fn push(&mut self, motion: Motion, to: Vec<f64>, duration: f64, step: String) {
+        self.elapsed += duration;
         self.segments.push(Segment {
             motion,
             from: std::mem::replace(&mut self.q, to.clone()),

@@ -142,40 +142,113 @@ impl Trajectory {
         }
     }
 
-    /// Samples at `rate` Hz from 0 to the end, the last sample at the end
-    /// exactly; times strictly increase.
-    pub fn sample(&self, rate: f64) -> Vec<Sample> {
+    /// The number of samples at `rate` Hz (see [`Trajectory::samples`]),
+    /// without computing them.
+    pub fn sample_count(&self, rate: f64) -> u64 {
+        let (count, tail) = self.sample_grid(rate);
+        count + 1 + u64::from(tail)
+    }
+
+    /// The sample grid at `rate` Hz: the last index `count` of the times
+    /// `i / rate`, and whether the end itself follows as one more sample.
+    fn sample_grid(&self, rate: f64) -> (u64, bool) {
         let total = self.duration();
         let step = 1.0 / rate;
-        let count = (total / step).floor() as usize;
-        let mut times: Vec<f64> = (0..=count).map(|i| i as f64 * step).collect();
-        if times.last().is_none_or(|&t| total - t > 1e-9) {
-            times.push(total);
+        let count = (total / step).floor() as u64;
+        (count, total - count as f64 * step > 1e-9)
+    }
+
+    /// Samples at `rate` Hz from 0 to the end, the last sample at the end
+    /// exactly; times strictly increase. Computed one at a time, as they are
+    /// consumed: a trajectory file is written in memory independent of its length.
+    pub fn samples(&self, rate: f64) -> Samples<'_> {
+        let (count, tail) = self.sample_grid(rate);
+        Samples {
+            trajectory: self,
+            step: 1.0 / rate,
+            next: 0,
+            count,
+            tail,
+            segment: 0,
+            start: 0.0,
         }
-        let mut out = Vec::with_capacity(times.len());
-        let mut segment = 0;
-        let mut start = 0.0;
-        for t in times {
-            while segment + 1 < self.segments.len() && t >= start + self.segments[segment].duration
-            {
-                start += self.segments[segment].duration;
-                segment += 1;
-            }
-            let Some(s) = self.segments.get(segment) else {
-                break;
-            };
-            let (positions, velocities, accelerations) = self.state(segment, t - start);
-            out.push(Sample {
-                time: t,
-                positions,
-                velocities,
-                accelerations,
-                closed: s.closed,
-                task: s.task.clone(),
-                step: s.step.clone(),
-            });
+    }
+
+    /// Every sample at `rate` Hz, collected (for the pictures and the tests).
+    pub fn sample(&self, rate: f64) -> Vec<Sample> {
+        self.samples(rate).collect()
+    }
+}
+
+/// The samples of a trajectory, in time order (see [`Trajectory::samples`]).
+pub struct Samples<'a> {
+    trajectory: &'a Trajectory,
+    step: f64,
+    /// The index of the next sample on the grid `i * step`.
+    next: u64,
+    count: u64,
+    /// The end of the cycle is one more sample, after the grid.
+    tail: bool,
+    /// The segment of the last sample and its start time.
+    segment: usize,
+    start: f64,
+}
+
+impl Iterator for Samples<'_> {
+    type Item = Sample;
+
+    fn next(&mut self) -> Option<Sample> {
+        let t = if self.next <= self.count {
+            self.next as f64 * self.step
+        } else if self.tail && self.next == self.count + 1 {
+            self.trajectory.duration()
+        } else {
+            return None;
+        };
+        self.next += 1;
+        let segments = &self.trajectory.segments;
+        while self.segment + 1 < segments.len() && t >= self.start + segments[self.segment].duration
+        {
+            self.start += segments[self.segment].duration;
+            self.segment += 1;
         }
-        out
+        let s = segments.get(self.segment)?;
+        let (positions, velocities, accelerations) =
+            self.trajectory.state(self.segment, t - self.start);
+        Some(Sample {
+            time: t,
+            positions,
+            velocities,
+            accelerations,
+            closed: s.closed,
+            task: s.task.clone(),
+            step: s.step.clone(),
+        })
+    }
+}
+
+/// The most samples a trajectory file holds.
+pub const MAX_SAMPLES: u64 = 10_000_000;
+
+impl Trajectory {
+    /// The number of samples at `rate` Hz, or why a file of them is refused
+    /// (more than [`MAX_SAMPLES`]); `span` is the program's.
+    pub fn samples_within_limit(
+        &self,
+        rate: f64,
+        span: crate::syntax::Span,
+    ) -> Result<u64, KinError> {
+        let samples = self.sample_count(rate);
+        if samples <= MAX_SAMPLES {
+            return Ok(samples);
+        }
+        Err(KinError::TooManySamples {
+            cycle: format!("{:.3} s", self.duration()),
+            rate: format!("{rate}"),
+            samples,
+            limit: MAX_SAMPLES,
+            span,
+        })
     }
 }
 
