@@ -575,11 +575,8 @@ struct Reseq {
     order: Option<Rule>,
 }
 
-/// More programs than this are written only with `--limit` or `--all`.
-const PROGRAM_GUARD: u64 = 10_000;
-
 fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
-    use asmc::plan::enumerate::{Walker, rank};
+    use asmc::reseq::{Refused, Selection, Stopped};
     use num_bigint::BigUint;
 
     let (file, (model, plan)) = match load(path, Format::Human, |f| {
@@ -603,41 +600,25 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         Ok(ast) => ast,
         Err(e) => return report(&file, &diagnostics::boxed(e), Format::Human),
     };
-    let skip: BigUint = match options.skip.parse() {
-        Ok(k) => k,
-        Err(_) => {
-            say!("error: `--skip {}` is not a whole number", options.skip);
-            return ExitCode::from(2);
-        }
+    let Ok(skip) = options.skip.parse::<BigUint>() else {
+        say!("error: `--skip {}` is not a whole number", options.skip);
+        return ExitCode::from(2);
     };
-    // The sequences to write: (SeqNo, order).
-    let mut chosen: Vec<(BigUint, Vec<usize>)> = Vec::new();
-    let mut method = String::new();
-    if let Some(Rule::LargerFirst) = options.order {
-        let volumes: Vec<f64> = model
-            .parts
-            .iter()
-            .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
-            .collect();
-        let order = asmc::reseq::larger_first(&plan, &volumes);
-        let number = match rank(&plan.poset, &order) {
-            Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
-            Err(_) => BigUint::ZERO,
-        };
-        chosen.push((number, order));
-        method = "larger parts first (by volume), ties by the taught order".into();
-    } else {
-        let remaining = if skip < total {
-            &total - &skip
-        } else {
-            BigUint::ZERO
-        };
-        let exhaustive = options.best.is_some() && remaining <= BigUint::from(PROGRAM_GUARD);
-        if options.best.is_none()
-            && options.limit.is_none()
-            && !options.all
-            && remaining > BigUint::from(PROGRAM_GUARD)
-        {
+    let volumes: Vec<f64> = model
+        .parts
+        .iter()
+        .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
+        .collect();
+    let selection = Selection {
+        limit: options.limit,
+        skip,
+        all: options.all,
+        best: options.best,
+        larger_first: options.order == Some(Rule::LargerFirst),
+    };
+    let choice = match asmc::reseq::choose(&plan, &volumes, &selection) {
+        Ok(choice) => choice,
+        Err(Refused::TooMany { total, remaining }) => {
             say!(
                 "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
             );
@@ -646,144 +627,119 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
             );
             return ExitCode::FAILURE;
         }
-        let limit = match (options.best, options.limit) {
-            (Some(_), _) => PROGRAM_GUARD,
-            (None, Some(l)) => l,
-            (None, None) => u64::MAX,
-        };
-        let mut walk = match Walker::starting_at(&plan.poset, &skip) {
-            Ok(walk) if remaining > BigUint::ZERO => Some(walk),
-            _ => None,
-        };
-        let mut number = skip + 1u32;
-        while let Some(walk) = walk.as_mut()
-            && (chosen.len() as u64) < limit
-        {
-            let Some(order) = walk.next_sequence() else {
-                break;
-            };
-            chosen.push((number.clone(), order.to_vec()));
-            number += 1u32;
+        Err(Refused::TooWide(parts)) => {
+            say!(
+                "error: a piece of {parts} parts is too wide to count, so `--skip` cannot jump to its sequences"
+            );
+            return ExitCode::FAILURE;
         }
-        if options.best.is_some() {
-            method = if exhaustive {
-                "exact: every feasible program compiled and timed".into()
-            } else {
-                format!(
-                    "heuristic: the best of the first {PROGRAM_GUARD} programs in sequence order"
-                )
-            };
+    };
+    let method = choice.method.clone();
+    let names = ProgramNames::new(&total, choice.count);
+    // Check, compile and time every chosen program, on every core.
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let interactive = std::io::stderr().is_terminal();
+    let progress = |n: usize| {
+        if interactive && n % 10 == 0 {
+            let _ = write!(std::io::stderr(), "\r  {n} programs checked and compiled");
         }
-    }
-    // Check, compile and time every chosen program, two at a time per core.
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .max(1);
-    let progress = std::io::stderr().is_terminal() && chosen.len() > 20;
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let how_many = chosen.len();
-    let joined: Vec<std::thread::Result<Vec<_>>> = {
-        let chunk = chosen.len().div_ceil(threads).max(1);
-        std::thread::scope(|scope| {
-            let handles: Vec<_> = chosen
-                .chunks(chunk)
-                .map(|part| {
-                    let (ast, plan, done) = (&ast, &plan, &done);
-                    scope.spawn(move || {
-                        part.iter()
-                            .map(|(number, order)| {
-                                let r = asmc::reseq::program(ast, plan, order, &number.to_string());
-                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                                if progress && n % 10 == 0 {
-                                    eprint!("\r  {n} / {how_many} programs checked and compiled");
-                                }
-                                r
-                            })
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            handles.into_iter().map(|h| h.join()).collect()
-        })
     };
-    if progress {
-        say!();
-    }
-    // A worker that panicked has been reported by the hook; nothing is written.
-    let Ok(results) = joined.into_iter().collect::<Result<Vec<Vec<_>>, _>>() else {
-        return ExitCode::from(101);
-    };
-    let mut programs = Vec::with_capacity(chosen.len());
-    let mut failed: Vec<(BigUint, String)> = Vec::new();
-    for ((number, order), result) in chosen.iter().zip(results.into_iter().flatten()) {
-        match result {
-            Ok(p) => programs.push((number.clone(), p)),
+    let mut files: Vec<(String, String)> = Vec::new();
+    let mut index = method
+        .as_ref()
+        .map_or(String::new(), |m| format!("# {m}\n"));
+    let mut failed = String::new();
+    let run = asmc::reseq::compile_all(&ast, &plan, choice, threads, &progress, |outcome| {
+        let number = &outcome.number;
+        match outcome.result {
+            Ok(p) => {
+                let order_line = p.text.lines().next().unwrap_or("");
+                let order_line = order_line.trim_start_matches("// ");
+                index.push_str(&format!("{order_line}   {:.3} s\n", p.cycle));
+                files.push((names.name(number, files.len()), p.text));
+            }
             Err(failure) => {
                 // Feasible by the precedences, but not for this robot: reported, skipped.
                 let source = SourceFile::new(format!("sequence {number}"), failure.text);
-                eprint!(
-                    "{}",
-                    diagnostics::render(&source, &failure.diagnostics, style())
+                let _ = std::io::stderr().write_all(
+                    diagnostics::render(&source, &failure.diagnostics, style()).as_bytes(),
                 );
                 let why = failure
                     .diagnostics
                     .first()
                     .map_or(String::new(), |d| d.to_string());
-                failed.push((
-                    number.clone(),
-                    format!(
-                        "SeqNo : {number} {}   not compiled: {why}",
-                        plan.sequence_text(order)
-                    ),
+                failed.push_str(&format!(
+                    "SeqNo : {number} {}   not compiled: {why}\n",
+                    plan.sequence_text(&outcome.order)
                 ));
             }
         }
+        Ok::<(), std::io::Error>(())
+    });
+    if interactive {
+        say!();
     }
-    if let Some(k) = options.best {
-        programs.sort_by(|a, b| a.1.cycle.total_cmp(&b.1.cycle).then(a.0.cmp(&b.0)));
-        programs.truncate(k as usize);
+    match run {
+        Ok(()) => {}
+        // A worker that panicked has been reported by the hook; nothing is written.
+        Err(Stopped::Panicked) => return ExitCode::from(101),
+        Err(Stopped::Taking(e)) => return output_failed(&format!("`{}`", dir.display()), &e),
     }
-    let width = total.to_string().len().max(4);
-    let mut index = String::new();
-    if !method.is_empty() {
-        index.push_str(&format!("# {method}\n"));
-    }
-    let mut files: Vec<(String, String)> = Vec::new();
-    for (number, p) in &programs {
-        let name = format!("seq-{number:0>width$}.asm");
-        let order_line = p
-            .text
-            .lines()
-            .next()
-            .unwrap_or("")
-            .trim_start_matches("// ");
-        index.push_str(&format!("{order_line}   {:.3} s\n", p.cycle));
-        files.push((name, p.text.clone()));
-    }
-    for (_, line) in &failed {
-        index.push_str(line);
-        index.push('\n');
-    }
+    index.push_str(&failed);
+    let written = files.len();
     files.push(("index.txt".into(), index));
     // Replace only a directory of earlier programs.
-    let earlier =
-        |name: &str| name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm");
+    let earlier = |name: &str| {
+        name == "index.txt"
+            || (name.starts_with("seq-") || name.starts_with("prog-")) && name.ends_with(".asm")
+    };
     if let Err(e) = asmc::io::write_dir_atomic(dir, &files, earlier) {
         say!("error: cannot write `{}`: {e}", dir.display());
         return ExitCode::FAILURE;
     }
     say!(
-        "{}: {} of {total} feasible programs written to {}{}",
+        "{}: {written} of {total} feasible programs written to {}{}",
         file.name,
-        programs.len(),
         dir.display(),
-        if method.is_empty() {
-            String::new()
-        } else {
-            format!(" ({method})")
-        }
+        method.map_or(String::new(), |m| format!(" ({m})"))
     );
     ExitCode::SUCCESS
+}
+
+/// The file names of the programs: `seq-` and the SeqNo, zero-padded to the
+/// digits of the number of sequences (at least four), while that is at most
+/// 40 digits; beyond, `prog-` and the place of the program in this run (a
+/// SeqNo of hundreds of digits makes no file name). The header and the index
+/// always carry the full SeqNo.
+struct ProgramNames {
+    by_number: bool,
+    width: usize,
+}
+
+impl ProgramNames {
+    const MOST_DIGITS: usize = 40;
+
+    fn new(total: &num_bigint::BigUint, count: u64) -> ProgramNames {
+        let digits = total.to_string().len();
+        ProgramNames {
+            by_number: digits <= Self::MOST_DIGITS,
+            width: if digits <= Self::MOST_DIGITS {
+                digits.max(4)
+            } else {
+                count.to_string().len().max(4)
+            },
+        }
+    }
+
+    /// The name of program `number`, the `place`-th (0-based) of this run.
+    fn name(&self, number: &num_bigint::BigUint, place: usize) -> String {
+        let width = self.width;
+        if self.by_number {
+            format!("seq-{number:0>width$}.asm")
+        } else {
+            format!("prog-{:0>width$}.asm", place + 1)
+        }
+    }
 }
 
 fn render(path: &str, dir: &Path) -> ExitCode {

@@ -1,0 +1,326 @@
+//! Which sequences `asmc resequence` writes, and their programs compiled on
+//! all cores and handed over in order as they are ready: the sequences are
+//! streamed from the walk, never collected, so that memory does not grow with
+//! their number.
+
+use super::program::{Failure, Program, larger_first, program};
+use crate::plan::Plan;
+use crate::plan::count::TooWide;
+use crate::plan::enumerate::{Walker, rank};
+use crate::syntax::ast::File;
+use num_bigint::BigUint;
+use std::collections::{BTreeMap, BinaryHeap};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+/// More programs than this are written only with `--limit` or `--all`, and
+/// `--best` compiles at most this many.
+pub const PROGRAM_GUARD: u64 = 10_000;
+
+/// Which programs to write.
+#[derive(Clone, Debug, Default)]
+pub struct Selection {
+    /// At most this many, in sequence order.
+    pub limit: Option<u64>,
+    /// Start after the first `skip` sequences.
+    pub skip: BigUint,
+    /// However many there are.
+    pub all: bool,
+    /// The `best` fastest, by cycle time.
+    pub best: Option<u32>,
+    /// The one program of the thesis' rule (§6.2.4): larger parts first.
+    pub larger_first: bool,
+}
+
+/// Why a run is not started.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Refused {
+    /// More programs than [`PROGRAM_GUARD`] and no window: `total` feasible,
+    /// `remaining` of them after the skip.
+    TooMany { total: BigUint, remaining: BigUint },
+    /// The order is too wide to count (its largest piece has this many
+    /// parts), so the sequences before the skip cannot be jumped.
+    TooWide(usize),
+}
+
+/// The sequences chosen, produced one at a time as `(SeqNo, order)`.
+pub struct Choice {
+    source: Source,
+    /// How the programs were chosen, for the index (`None` for a window).
+    pub method: Option<String>,
+    /// Keep only the `best` fastest programs.
+    pub best: Option<u32>,
+    /// How many sequences are chosen (at most).
+    pub count: u64,
+}
+
+enum Source {
+    One(Option<(BigUint, Vec<usize>)>),
+    Walk {
+        walk: Box<Walker>,
+        number: BigUint,
+        left: u64,
+    },
+}
+
+impl Choice {
+    fn next(&mut self) -> Option<(BigUint, Vec<usize>)> {
+        match &mut self.source {
+            Source::One(one) => one.take(),
+            Source::Walk { walk, number, left } => {
+                if *left == 0 {
+                    return None;
+                }
+                let order = walk.next_sequence()?.to_vec();
+                *left -= 1;
+                let this = number.clone();
+                *number += 1u32;
+                Some((this, order))
+            }
+        }
+    }
+}
+
+/// Choose the sequences to write, every guard checked before any work.
+/// `volumes` are the parts' volumes in the taught order (for the larger-first rule).
+pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Choice, Refused> {
+    if selection.larger_first {
+        let order = larger_first(plan, volumes);
+        let number = match rank(&plan.poset, &order) {
+            Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
+            Err(TooWide(parts)) => return Err(Refused::TooWide(parts)),
+        };
+        return Ok(Choice {
+            count: 1,
+            source: Source::One(Some((number, order))),
+            method: Some("larger parts first (by volume), ties by the taught order".into()),
+            best: None,
+        });
+    }
+    let total = &plan.counts.sequences;
+    let remaining = if &selection.skip < total {
+        total - &selection.skip
+    } else {
+        BigUint::ZERO
+    };
+    let guard = BigUint::from(PROGRAM_GUARD);
+    if selection.best.is_none() && selection.limit.is_none() && !selection.all && remaining > guard
+    {
+        return Err(Refused::TooMany {
+            total: total.clone(),
+            remaining,
+        });
+    }
+    let limit = match (selection.best, selection.limit) {
+        (Some(_), _) => PROGRAM_GUARD,
+        (None, Some(limit)) => limit,
+        (None, None) => u64::MAX,
+    };
+    let count = (&remaining).min(&BigUint::from(limit)).clone();
+    let method = selection.best.map(|_| {
+        if remaining <= guard {
+            "exact: every feasible program compiled and timed".to_string()
+        } else {
+            format!("heuristic: the best of the first {PROGRAM_GUARD} programs in sequence order")
+        }
+    });
+    let count = u64::try_from(&count).unwrap_or(u64::MAX);
+    let source = if count == 0 {
+        Source::One(None)
+    } else {
+        let walk = Walker::starting_at(&plan.poset, &selection.skip)
+            .map_err(|TooWide(parts)| Refused::TooWide(parts))?;
+        Source::Walk {
+            walk: Box::new(walk),
+            number: &selection.skip + 1u32,
+            left: count,
+        }
+    };
+    Ok(Choice {
+        source,
+        method,
+        best: selection.best,
+        count,
+    })
+}
+
+/// One chosen sequence and its program, or why the robot cannot do it.
+pub struct Outcome {
+    pub number: BigUint,
+    pub order: Vec<usize>,
+    pub result: Result<Program, Failure>,
+}
+
+/// Why a run stopped before its end.
+#[derive(Debug)]
+pub enum Stopped<E> {
+    /// The receiver of the outcomes failed (a write): its error.
+    Taking(E),
+    /// A worker panicked (reported by the panic hook); the outcomes handed
+    /// over so far are not the whole run.
+    Panicked,
+}
+
+/// Compile the chosen programs on `threads` workers and hand each outcome to
+/// `take`, in SeqNo order; with `best`, the failures as they come and then the
+/// fastest programs, by cycle time (ties by SeqNo), at the end. `progress` is
+/// told how many programs are compiled so far. At most a few outcomes per
+/// worker are held at once (all `best` of them with `--best`).
+pub fn compile_all<E>(
+    ast: &File,
+    plan: &Plan,
+    mut choice: Choice,
+    threads: usize,
+    progress: &(dyn Fn(usize) + Sync),
+    mut take: impl FnMut(Outcome) -> Result<(), E>,
+) -> Result<(), Stopped<E>> {
+    let threads = threads.max(1);
+    let best = choice.best;
+    let source = Mutex::new((0u64, std::iter::from_fn(move || choice.next())));
+    let stop = AtomicBool::new(false);
+    let panicked = AtomicBool::new(false);
+    let done = AtomicUsize::new(0);
+    let (sender, receiver) = std::sync::mpsc::sync_channel::<(u64, Outcome)>(threads * 4);
+    let mut fastest = Fastest::new(best);
+    let mut failed = None;
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            let sender = sender.clone();
+            let (source, stop, panicked, done) = (&source, &stop, &panicked, &done);
+            scope.spawn(move || {
+                while !stop.load(Ordering::Relaxed) {
+                    let next = {
+                        let mut guard = source.lock().unwrap_or_else(|p| p.into_inner());
+                        let index = guard.0;
+                        guard.1.next().map(|chosen| {
+                            guard.0 += 1;
+                            (index, chosen)
+                        })
+                    };
+                    let Some((index, (number, order))) = next else {
+                        break;
+                    };
+                    let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        program(ast, plan, &order, &number.to_string())
+                    }));
+                    let Ok(result) = compiled else {
+                        panicked.store(true, Ordering::Relaxed);
+                        stop.store(true, Ordering::Relaxed);
+                        break;
+                    };
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                    let outcome = Outcome {
+                        number,
+                        order,
+                        result,
+                    };
+                    if sender.send((index, outcome)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(sender);
+        // Put the outcomes back in order; after a failure, only drain.
+        let mut pending: BTreeMap<u64, Outcome> = BTreeMap::new();
+        let mut next = 0u64;
+        for (index, outcome) in receiver {
+            if failed.is_some() || panicked.load(Ordering::Relaxed) {
+                continue;
+            }
+            pending.insert(index, outcome);
+            while let Some(outcome) = pending.remove(&next) {
+                next += 1;
+                let handed = match fastest.keep(outcome) {
+                    Some(outcome) => take(outcome),
+                    None => Ok(()),
+                };
+                if let Err(e) = handed {
+                    failed = Some(e);
+                    stop.store(true, Ordering::Relaxed);
+                    break;
+                }
+            }
+        }
+    });
+    if let Some(e) = failed {
+        return Err(Stopped::Taking(e));
+    }
+    if panicked.load(Ordering::Relaxed) {
+        return Err(Stopped::Panicked);
+    }
+    for outcome in fastest.into_sorted() {
+        take(outcome).map_err(Stopped::Taking)?;
+    }
+    Ok(())
+}
+
+/// The `k` fastest programs seen so far (all outcomes pass through when no
+/// `k` is given; failures always do).
+struct Fastest {
+    k: Option<u32>,
+    heap: BinaryHeap<ByCycle>,
+}
+
+/// An outcome with a program, ordered by cycle time, then SeqNo.
+struct ByCycle(Outcome);
+
+impl ByCycle {
+    fn key(&self) -> (f64, &BigUint) {
+        let cycle = self.0.result.as_ref().map_or(f64::INFINITY, |p| p.cycle);
+        (cycle, &self.0.number)
+    }
+}
+
+impl PartialEq for ByCycle {
+    fn eq(&self, other: &ByCycle) -> bool {
+        self.cmp(other) == std::cmp::Ordering::Equal
+    }
+}
+
+impl Eq for ByCycle {}
+
+impl PartialOrd for ByCycle {
+    fn partial_cmp(&self, other: &ByCycle) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for ByCycle {
+    fn cmp(&self, other: &ByCycle) -> std::cmp::Ordering {
+        let ((a, m), (b, n)) = (self.key(), other.key());
+        a.total_cmp(&b).then_with(|| m.cmp(n))
+    }
+}
+
+impl Fastest {
+    fn new(k: Option<u32>) -> Fastest {
+        Fastest {
+            k,
+            heap: BinaryHeap::new(),
+        }
+    }
+
+    /// Keep `outcome` if it is among the fastest; what to hand over now.
+    fn keep(&mut self, outcome: Outcome) -> Option<Outcome> {
+        let Some(k) = self.k else {
+            return Some(outcome);
+        };
+        if outcome.result.is_err() {
+            return Some(outcome);
+        }
+        self.heap.push(ByCycle(outcome));
+        if self.heap.len() > k as usize {
+            self.heap.pop();
+        }
+        None
+    }
+
+    fn into_sorted(self) -> Vec<Outcome> {
+        self.heap
+            .into_sorted_vec()
+            .into_iter()
+            .map(|b| b.0)
+            .collect()
+    }
+}
