@@ -63,6 +63,10 @@ enum Command {
         /// With `--sequences`: print them all, however many.
         #[arg(long, requires = "sequences", conflicts_with = "limit")]
         all: bool,
+        /// Show the cells of IM and CM however many parts there are (by
+        /// default only up to 40 parts; above, their size).
+        #[arg(long)]
+        matrices: bool,
         /// Draw the feasible assembly tree (cut after `--tree-nodes` nodes).
         #[arg(long)]
         tree: bool,
@@ -241,6 +245,7 @@ fn run(command: Command) -> ExitCode {
             limit,
             skip,
             all,
+            matrices,
             tree,
             tree_nodes,
             dot,
@@ -252,6 +257,7 @@ fn run(command: Command) -> ExitCode {
                 limit,
                 skip,
                 all,
+                matrices,
                 tree,
                 tree_nodes,
                 dot,
@@ -411,6 +417,7 @@ struct PlanOutput {
     limit: Option<u64>,
     skip: String,
     all: bool,
+    matrices: bool,
     tree: bool,
     tree_nodes: u32,
     dot: Option<Dot>,
@@ -485,11 +492,12 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
         }
         match format {
             Format::Json => {
-                let json = serde_json::to_string_pretty(&report::json(&plan)).unwrap_or_default();
+                let json = serde_json::to_string_pretty(&report::json(&plan, out.matrices))
+                    .unwrap_or_default();
                 writeln!(w, "{json}")?;
             }
             Format::Human => {
-                w.write_all(report::text(&plan).as_bytes())?;
+                w.write_all(report::text(&plan, out.matrices).as_bytes())?;
                 if out.tree {
                     writeln!(w)?;
                     w.write_all(

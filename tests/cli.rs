@@ -652,3 +652,72 @@ fn tree_nodes_beyond_a_hundred_thousand_are_refused_before_any_work() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("100000"));
 }
+
+/// A program of `n` free boxes in a ring on the table: n! sequences.
+fn free_parts(n: usize) -> String {
+    let mut parts = String::new();
+    let mut stocks = String::new();
+    let mut tasks = String::new();
+    for i in 0..n {
+        let a = (-150.0 + 300.0 * i as f64 / n as f64).to_radians();
+        let (px, py) = (350.0 * a.cos() - 8.0, 350.0 * a.sin() - 8.0);
+        let (sx, sy) = (600.0 * a.cos() - 8.0, 600.0 * a.sin() - 8.0);
+        parts.push_str(&format!("part P{i} = box(16, 16, 16)\n"));
+        stocks.push_str(&format!("  stock P{i} at ({sx:.1}, {sy:.1}, 0)\n"));
+        tasks.push_str(&format!(
+            "  T{i} {{\n    pick P{i}\n    place P{i} on Table at ({px:.1}, {py:.1}, 0)\n  }}\n"
+        ));
+    }
+    format!(
+        "units mm deg\n\n{parts}\nworkcell Cell {{\n  table Table = box(1600, 1600, 20) @ translate(-800, -800, -20)\n  robot Arm cylindrical {{\n    d1 600\n    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2\n    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2\n    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2\n    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2\n  }}\n  gripper Grip opening 0..130 actuation 0.2 s\n{stocks}  home theta1 0, a2 300, d3 0, roll 0\n}}\n\nprogram Free on Cell {{\n{tasks}}}\n"
+    )
+}
+
+#[test]
+fn above_forty_parts_the_plan_gives_the_matrices_size_unless_asked() {
+    let dir = scratch("forty_one");
+    let path = dir.join("free41.asm");
+    std::fs::write(&path, free_parts(41)).expect("written");
+    let path = path.to_str().expect("a UTF-8 path");
+    let out = asmc(&["plan", path], None);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with(
+        "IM and CM: 42 × 42 cells each, not shown for more than 40 parts (`--matrices` shows them)\n"
+    ));
+    assert!(
+        text.contains("Geometric checks: 820\n"),
+        "41 · 40 / 2 checks"
+    );
+    let shown = asmc(&["plan", path, "--matrices"], None);
+    assert_eq!(
+        String::from_utf8_lossy(&shown.stdout)
+            .lines()
+            .filter(|l| l.starts_with("P"))
+            .count(),
+        82
+    );
+    let json = asmc(&["plan", path, "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    assert!(v["im"].is_null() && v["cm"].is_null());
+    assert_eq!(v["geometric_checks"], 820);
+    // 41! sequences; the first three listed at once, no counting of the rest.
+    let seq = asmc(
+        &[
+            "plan",
+            path,
+            "--sequences",
+            "--limit",
+            "3",
+            "--skip",
+            "1000000000000",
+        ],
+        None,
+    );
+    assert_eq!(String::from_utf8_lossy(&seq.stdout).lines().count(), 3);
+}

@@ -134,3 +134,54 @@ fn esc07_enumerates_its_252_orders() {
     }
     assert_eq!(n, 252);
 }
+
+/// Algorithm 5.2 exactly as the thesis states it: the cells visited by
+/// diagonals, a pair deduced when some k between has CM(j, k) ≥ 2 and
+/// CM(k, g) ≥ 2, checked otherwise. Returns (IM, CM, geometric checks) of
+/// the parts (the table row is left out).
+fn algorithm_5_2(
+    n: usize,
+    hit: &dyn Fn(usize, usize) -> bool,
+) -> (Vec<Vec<i8>>, Vec<Vec<i8>>, usize) {
+    let size = n + 1;
+    let mut im = vec![vec![-9i8; size]; size];
+    let mut cm = vec![vec![-9i8; size]; size];
+    let mut checks = 0;
+    for distance in 1..n {
+        for j in 1..=n - distance {
+            let g = j + distance;
+            if (j + 1..g).any(|k| cm[j][k] >= 2 && cm[k][g] >= 2) {
+                cm[j][g] = 2;
+                im[j][g] = -1;
+            } else {
+                checks += 1;
+                let h = hit(j - 1, g - 1);
+                im[j][g] = i8::from(h);
+                cm[j][g] = 3 * i8::from(h);
+            }
+        }
+    }
+    (im, cm, checks)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// The planner fills the matrices row by row with bit sets (O(n²)), and
+    /// gets every cell and the number of checks the thesis' diagonal order gets.
+    #[test]
+    fn the_matrices_equal_algorithm_5_2_by_diagonals(
+        n in 1usize..=24,
+        coins in prop::collection::vec(0u8..100, 24 * 24),
+        density in 5u8..60,
+    ) {
+        let hit = |i: usize, j: usize| coins[i * 24 + j] < density;
+        let m = asmc::plan::Matrices::deduce(n, true, hit);
+        let (im, cm, checks) = algorithm_5_2(n, &hit);
+        prop_assert_eq!(m.geometric_checks, checks);
+        for j in 1..=n {
+            prop_assert_eq!(&m.im[j][1..], &im[j][1..], "IM row {}", j);
+            prop_assert_eq!(&m.cm[j][1..], &cm[j][1..], "CM row {}", j);
+        }
+    }
+}

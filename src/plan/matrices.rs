@@ -39,10 +39,20 @@ impl Matrices {
         let mut im = vec![vec![NEVER; size]; size];
         let mut cm = vec![vec![NEVER; size]; size];
         let mut geometric_checks = 0;
-        for distance in 1..n {
-            for j in 1..=n - distance {
-                let g = j + distance;
-                if (j + 1..g).any(|k| cm[j][k] >= IMPLICIT && cm[k][g] >= IMPLICIT) {
+        // The cells of a row depend on the cells to their left and on the rows
+        // below, so the rows are filled from the last up, each from left to
+        // right: the same cells as by diagonals, in O(n²) steps instead of
+        // O(n³). `reach[j]`: the parts g > j with CM(j, g) ≥ 2, as bits (its
+        // transitive closure); `implied`: the parts some k already in
+        // `reach[j]` reaches, i.e. those with a k between j and them.
+        let words = size.div_ceil(64);
+        let mut reach = vec![vec![0u64; words]; size];
+        let has = |bits: &[u64], x: usize| bits[x / 64] >> (x % 64) & 1 == 1;
+        for j in (1..=n).rev() {
+            let mut row = vec![0u64; words];
+            let mut implied = vec![0u64; words];
+            for g in j + 1..=n {
+                if has(&implied, g) {
                     cm[j][g] = IMPLICIT;
                     im[j][g] = DEDUCED;
                 } else {
@@ -50,8 +60,16 @@ impl Matrices {
                     let hit = intersects(j - 1, g - 1);
                     im[j][g] = i8::from(hit);
                     cm[j][g] = DIRECT * i8::from(hit);
+                    if !hit {
+                        continue;
+                    }
+                    for (w, r) in implied.iter_mut().zip(&reach[g]) {
+                        *w |= r;
+                    }
                 }
+                row[g / 64] |= 1 << (g % 64);
             }
+            reach[j] = row;
         }
         // The table row: a part no earlier part constrains rests on the table
         // directly (3); one that some part precedes reaches it through them (2).

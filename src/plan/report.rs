@@ -30,12 +30,31 @@ pub fn matrix_text(plan: &Plan, title: &str, m: &[Vec<i8>]) -> String {
     out
 }
 
-/// The report of `asmc plan`: IM, CM, the constraint graph, the figures.
-pub fn text(plan: &Plan) -> String {
+/// Above this many parts the report gives the matrices' size instead of their
+/// cells (a thousand parts make a million cells), unless they are asked for.
+pub const MATRIX_PARTS: usize = 40;
+
+/// Whether the report shows the matrices' cells.
+pub fn shows_matrices(plan: &Plan, asked: bool) -> bool {
+    asked || plan.parts.len() <= MATRIX_PARTS
+}
+
+/// The report of `asmc plan`: IM, CM (their cells if `matrices`, see
+/// [`shows_matrices`]), the constraint graph, the figures.
+pub fn text(plan: &Plan, matrices: bool) -> String {
     let mut out = String::new();
-    out.push_str(&matrix_text(plan, "IM", &plan.matrices.im));
-    out.push('\n');
-    out.push_str(&matrix_text(plan, "CM", &plan.matrices.cm));
+    if shows_matrices(plan, matrices) {
+        out.push_str(&matrix_text(plan, "IM", &plan.matrices.im));
+        out.push('\n');
+        out.push_str(&matrix_text(plan, "CM", &plan.matrices.cm));
+    } else {
+        let size = plan.parts.len() + 1;
+        writeln!(
+            out,
+            "IM and CM: {size} × {size} cells each, not shown for more than {MATRIX_PARTS} parts (`--matrices` shows them)"
+        )
+        .ok();
+    }
     out.push('\n');
     out.push_str("Constraint graph:\n");
     for (a, b) in plan.constraints() {
@@ -61,8 +80,9 @@ pub fn sequence_line(plan: &Plan, number: &str, order: &[usize]) -> String {
 pub struct JsonPlan<'a> {
     pub parts: &'a [String],
     pub table: &'a str,
-    pub im: &'a [Vec<i8>],
-    pub cm: &'a [Vec<i8>],
+    /// `null` above [`MATRIX_PARTS`] parts unless asked for.
+    pub im: Option<&'a [Vec<i8>]>,
+    pub cm: Option<&'a [Vec<i8>]>,
     pub geometric_checks: usize,
     /// A decimal string: counts outgrow every fixed-width integer.
     pub feasible_sequences: String,
@@ -70,12 +90,13 @@ pub struct JsonPlan<'a> {
     pub constraints: Vec<[&'a str; 2]>,
 }
 
-pub fn json(plan: &Plan) -> JsonPlan<'_> {
+pub fn json(plan: &Plan, matrices: bool) -> JsonPlan<'_> {
+    let shown = shows_matrices(plan, matrices);
     JsonPlan {
         parts: &plan.parts,
         table: &plan.table,
-        im: &plan.matrices.im,
-        cm: &plan.matrices.cm,
+        im: shown.then_some(plan.matrices.im.as_slice()),
+        cm: shown.then_some(plan.matrices.cm.as_slice()),
         geometric_checks: plan.matrices.geometric_checks,
         feasible_sequences: plan.counts.sequences.to_string(),
         downsets: plan.counts.downsets.to_string(),
