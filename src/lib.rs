@@ -92,7 +92,10 @@ pub fn plan(
     let (model, scene, mut diagnostics) =
         checked_program(file, "planning orders the tasks of a `program`")?;
     match plan::plan(&model, &scene) {
-        Ok(plan) => Ok((model, plan, diagnostics)),
+        Ok((plan, warnings)) => {
+            diagnostics.extend(diagnostics::boxed(warnings));
+            Ok((model, plan, diagnostics))
+        }
         Err(errors) => {
             diagnostics.extend(diagnostics::boxed(errors));
             Err(diagnostics)
@@ -142,7 +145,10 @@ pub fn plan_and_compile(
     let (model, scene, mut diagnostics) =
         checked_program(file, "the pictures show a `program` planned and compiled")?;
     let plan = match plan::plan(&model, &scene) {
-        Ok(plan) => plan,
+        Ok((plan, warnings)) => {
+            diagnostics.extend(diagnostics::boxed(warnings));
+            plan
+        }
         Err(errors) => {
             diagnostics.extend(diagnostics::boxed(errors));
             return Err(diagnostics);

@@ -452,21 +452,31 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
             return Ok(());
         }
         if out.sequences {
-            let total = &plan.counts.sequences;
-            let remaining = if &skip < total {
-                total - &skip
-            } else {
-                BigUint::ZERO
-            };
-            if out.limit.is_none() && !out.all && remaining > BigUint::from(SEQUENCE_GUARD) {
-                say!(
-                    "error: the assembly has {total} feasible sequences; listing {remaining} of them would not end soon"
-                );
+            // `None`: too many to count.
+            let remaining = plan.sequence_count().map(|total| {
+                if &skip < total {
+                    total - &skip
+                } else {
+                    BigUint::ZERO
+                }
+            });
+            let beyond_guard = remaining
+                .as_ref()
+                .is_none_or(|r| r > &BigUint::from(SEQUENCE_GUARD));
+            if out.limit.is_none() && !out.all && beyond_guard {
+                match (plan.sequence_count(), &remaining) {
+                    (Some(total), Some(remaining)) => say!(
+                        "error: the assembly has {total} feasible sequences; listing {remaining} of them would not end soon"
+                    ),
+                    _ => say!(
+                        "error: the assembly has too many feasible sequences to count; listing them all would not end soon"
+                    ),
+                }
                 say!("  help: choose a window with `--limit N` (and `--skip K`), or pass `--all`");
                 code = ExitCode::FAILURE;
                 return Ok(());
             }
-            if remaining == BigUint::ZERO {
+            if remaining == Some(BigUint::ZERO) {
                 return Ok(());
             }
             let Ok(mut walk) = Walker::starting_at(&plan.poset, &skip) else {
@@ -593,9 +603,15 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
-    let total = plan.counts.sequences.clone();
+    let total = plan
+        .sequence_count()
+        .map_or("uncounted".to_string(), |c| c.to_string());
     if options.count {
-        return match to_stdout(|w| writeln!(w, "{total}")) {
+        let Some(count) = plan.sequence_count() else {
+            say!("error: the feasible programs are too many to count (see the warning above)");
+            return ExitCode::FAILURE;
+        };
+        return match to_stdout(|w| writeln!(w, "{count}")) {
             Ok(()) => ExitCode::SUCCESS,
             Err(code) => code,
         };
@@ -627,9 +643,14 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     let choice = match asmc::reseq::choose(&plan, &volumes, &selection) {
         Ok(choice) => choice,
         Err(Refused::TooMany { total, remaining }) => {
-            say!(
-                "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
-            );
+            match (total, remaining) {
+                (Some(total), Some(remaining)) => say!(
+                    "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
+                ),
+                _ => say!(
+                    "error: the assembly has too many feasible programs to count; writing them all would not end soon"
+                ),
+            }
             say!(
                 "  help: choose a window with `--limit N` (and `--skip K`), `--best K`, or pass `--all`"
             );
@@ -643,7 +664,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         }
     };
     let method = choice.method.clone();
-    let names = ProgramNames::new(&total, choice.count);
+    let names = ProgramNames::new(plan.sequence_count(), choice.count);
     // Check, compile and time every chosen program, on every core.
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let interactive = std::io::stderr().is_terminal();
@@ -727,8 +748,8 @@ struct ProgramNames {
 impl ProgramNames {
     const MOST_DIGITS: usize = 40;
 
-    fn new(total: &num_bigint::BigUint, count: u64) -> ProgramNames {
-        let digits = total.to_string().len();
+    fn new(total: Option<&num_bigint::BigUint>, count: u64) -> ProgramNames {
+        let digits = total.map_or(usize::MAX, |t| t.to_string().len());
         ProgramNames {
             by_number: digits <= Self::MOST_DIGITS,
             width: if digits <= Self::MOST_DIGITS {

@@ -75,7 +75,7 @@ proptest! {
             prop_assert!(plan.poset.is_linear_extension(order));
             prop_assert!(seen.insert(order.to_vec()), "a sequence twice");
         }
-        prop_assert_eq!(plan.counts.sequences.to_string(), seen.len().to_string());
+        prop_assert_eq!(plan.sequence_count().map(|c| c.to_string()), Some(seen.len().to_string()));
 
         for order in seen.iter().take(6) {
             let p = asmc::reseq::program(&ast, &plan, order, "1");

@@ -338,7 +338,9 @@ pub fn assembly_tree_svg(plan: &Plan, budget: usize) -> String {
     place(plan, &root, 0, None, pitch, &mut leaves, &mut nodes);
 
     let complete = plan.parts.len();
-    let sequences = plan.counts.sequences.to_string();
+    let sequences = plan
+        .sequence_count()
+        .map_or("uncounted".to_string(), |c| c.to_string());
     let title = format!(
         "Feasible assembly tree: {sequences} sequence{}",
         if sequences == "1" { "" } else { "s" }

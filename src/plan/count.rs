@@ -148,8 +148,39 @@ fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
     (below, above)
 }
 
+/// Whether the downset lattice surely has a level wider than [`LEVEL_LIMIT`]:
+/// the parts of one height (the longest chain below them) are pairwise
+/// incomparable, and an antichain A of w parts gives C(w, ⌊w/2⌋) downsets of
+/// one size (all that lies below A, with half of A). Cheap, so a sweep that
+/// cannot succeed is refused before it starts.
+fn surely_too_wide(poset: &Poset) -> bool {
+    let n = poset.len();
+    let succs = super::poset::successors(poset);
+    let mut indegree: Vec<usize> = poset.preds.iter().map(Vec::len).collect();
+    let mut height = vec![0usize; n];
+    let mut ready: Vec<usize> = (0..n).filter(|&x| indegree[x] == 0).collect();
+    while let Some(x) = ready.pop() {
+        for &y in &succs[x] {
+            height[y] = height[y].max(height[x] + 1);
+            indegree[y] -= 1;
+            if indegree[y] == 0 {
+                ready.push(y);
+            }
+        }
+    }
+    let mut layers = vec![0u64; n];
+    for h in height {
+        layers[h] += 1;
+    }
+    let widest = layers.into_iter().max().unwrap_or(0);
+    binomial(widest, widest / 2) > BigUint::from(LEVEL_LIMIT)
+}
+
 /// Linear extensions and downsets of one component; `None` if too wide.
 fn count_connected(poset: &Poset) -> Option<(BigUint, BigUint)> {
+    if surely_too_wide(poset) {
+        return None;
+    }
     let (c, d) = if poset.len() <= 128 {
         // Fixed-width counts while they fit; big integers when they do not.
         match levels::<u128, u128>(poset) {
@@ -300,6 +331,28 @@ mod tests {
         assert_eq!(c.downsets, BigUint::from((1u64 << 30) + 2));
         // Nothing was left for the lattice sweep.
         assert_eq!(c.largest_component, 0);
+    }
+
+    #[test]
+    fn a_lattice_surely_too_wide_is_refused_before_the_sweep() {
+        // 27 chains of three, each bottom under the next chain's middle: one
+        // piece, no part comparable with all, 27 parts of height 0, so a level
+        // of at least C(27, 13) = 20 058 300 downsets. The sweep took about
+        // two minutes and 2.7 GB to find that out; now it is not started.
+        let mut constraints = Vec::new();
+        for c in 0..27 {
+            let (bottom, middle, top) = (3 * c, 3 * c + 1, 3 * c + 2);
+            constraints.push((bottom, middle));
+            constraints.push((middle, top));
+            if c + 1 < 27 {
+                constraints.push((bottom, 3 * (c + 1) + 1));
+            }
+        }
+        let poset = Poset::new(81, &constraints);
+        assert_eq!(poset.components().len(), 1);
+        assert_eq!(count(&poset), Err(TooWide(81)));
+        // 13 such chains fit: C(13, 6) = 1 716 at the widest height.
+        assert!(!surely_too_wide(&Poset::new(39, &constraints[..38])));
     }
 
     #[test]

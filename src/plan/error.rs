@@ -34,12 +34,13 @@ pub enum PlanError {
     },
 
     #[error(
-        "counting the sequences would not finish: a group of {parts} connected parts has more than {limit} partial assemblies of one size"
+        "the feasible sequences are not counted: a group of {parts} connected parts has more than {limit} partial assemblies of one size"
     )]
     #[diagnostic(
-        code(asmc::E0403),
+        code(asmc::W0403),
+        severity(Warning),
         help(
-            "the precedence order is too loose to count exactly; enumerate a window with `--limit`"
+            "the precedence order is too loose to count exactly; the plan goes on without the count: list a window with `--sequences --limit N`, or re-program with `resequence --limit N` (no `--skip`, which needs the count)"
         )
     )]
     TooManyDownsets {

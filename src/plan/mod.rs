@@ -33,7 +33,9 @@ pub struct Plan {
     pub matrices: Matrices,
     /// The precedence order on parts (0-based taught indices).
     pub poset: Poset,
-    pub counts: Counts,
+    /// The exact counts, or `None` where the order is too loose to count
+    /// (then [`plan`] warns with `W0403`, and the sequences can still be listed).
+    pub counts: Option<Counts>,
 }
 
 impl Plan {
@@ -44,6 +46,11 @@ impl Plan {
             .into_iter()
             .map(|(i, j)| (self.name(i), self.name(j)))
             .collect()
+    }
+
+    /// The number of feasible sequences, if it could be counted.
+    pub fn sequence_count(&self) -> Option<&num_bigint::BigUint> {
+        self.counts.as_ref().map(|c| &c.sequences)
     }
 
     /// The name of row `i` of the matrices: 0 is the table.
@@ -64,8 +71,8 @@ impl Plan {
     }
 }
 
-/// Plan a checked program whose scene is built.
-pub fn plan(model: &Model, scene: &Scene) -> Result<Plan, Vec<PlanError>> {
+/// Plan a checked program whose scene is built: the plan and its warnings.
+pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<PlanError>> {
     let n = model.parts.len();
     // The thesis' IM has a table row of −1 (deduced) where several parts
     // stand on the table (Fig. 5.3, 6.5) and −9 (never applies) where the
@@ -94,20 +101,24 @@ pub fn plan(model: &Model, scene: &Scene) -> Result<Plan, Vec<PlanError>> {
         return Err(errors);
     }
     let poset = Poset::new(n, &constraints);
-    let counts = count::count(&poset).map_err(|count::TooWide(parts)| {
-        vec![PlanError::TooManyDownsets {
-            parts,
-            limit: count::LEVEL_LIMIT,
-            span: model.program.span,
-        }]
-    })?;
-    Ok(Plan {
+    let mut warnings = Vec::new();
+    let counts = count::count(&poset)
+        .map_err(|count::TooWide(parts)| {
+            warnings.push(PlanError::TooManyDownsets {
+                parts,
+                limit: count::LEVEL_LIMIT,
+                span: model.program.head,
+            });
+        })
+        .ok();
+    let plan = Plan {
         parts: model.parts.iter().map(|p| p.name.clone()).collect(),
         table: model.table.name.clone(),
         matrices,
         poset,
         counts,
-    })
+    };
+    Ok((plan, warnings))
 }
 
 /// The place of part `i`: its span and insertion direction.

@@ -66,7 +66,10 @@ pub fn text(plan: &Plan, matrices: bool) -> String {
         plan.matrices.geometric_checks
     )
     .ok();
-    writeln!(out, "Feasible sequences: {}", plan.counts.sequences).ok();
+    match plan.sequence_count() {
+        Some(count) => writeln!(out, "Feasible sequences: {count}").ok(),
+        None => writeln!(out, "Feasible sequences: too many to count (W0403)").ok(),
+    };
     out
 }
 
@@ -84,9 +87,10 @@ pub struct JsonPlan<'a> {
     pub im: Option<&'a [Vec<i8>]>,
     pub cm: Option<&'a [Vec<i8>]>,
     pub geometric_checks: usize,
-    /// A decimal string: counts outgrow every fixed-width integer.
-    pub feasible_sequences: String,
-    pub downsets: String,
+    /// A decimal string: counts outgrow every fixed-width integer; `null`
+    /// where the order is too loose to count (W0403).
+    pub feasible_sequences: Option<String>,
+    pub downsets: Option<String>,
     pub constraints: Vec<[&'a str; 2]>,
 }
 
@@ -98,8 +102,8 @@ pub fn json(plan: &Plan, matrices: bool) -> JsonPlan<'_> {
         im: shown.then_some(plan.matrices.im.as_slice()),
         cm: shown.then_some(plan.matrices.cm.as_slice()),
         geometric_checks: plan.matrices.geometric_checks,
-        feasible_sequences: plan.counts.sequences.to_string(),
-        downsets: plan.counts.downsets.to_string(),
+        feasible_sequences: plan.counts.as_ref().map(|c| c.sequences.to_string()),
+        downsets: plan.counts.as_ref().map(|c| c.downsets.to_string()),
         constraints: plan
             .constraints()
             .into_iter()

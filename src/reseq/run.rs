@@ -37,7 +37,11 @@ pub struct Selection {
 pub enum Refused {
     /// More programs than [`PROGRAM_GUARD`] and no window: `total` feasible,
     /// `remaining` of them after the skip.
-    TooMany { total: BigUint, remaining: BigUint },
+    /// (`None`: too many to count.)
+    TooMany {
+        total: Option<BigUint>,
+        remaining: Option<BigUint>,
+    },
     /// The order is too wide to count (its largest piece has this many
     /// parts), so the sequences before the skip cannot be jumped.
     TooWide(usize),
@@ -97,17 +101,19 @@ pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Cho
             best: None,
         });
     }
-    let total = &plan.counts.sequences;
-    let remaining = if &selection.skip < total {
-        total - &selection.skip
-    } else {
-        BigUint::ZERO
-    };
+    // `None`: too many to count, more than any guard.
+    let remaining: Option<BigUint> = plan.sequence_count().map(|total| {
+        if &selection.skip < total {
+            total - &selection.skip
+        } else {
+            BigUint::ZERO
+        }
+    });
     let guard = BigUint::from(PROGRAM_GUARD);
-    if selection.best.is_none() && selection.limit.is_none() && !selection.all && remaining > guard
-    {
+    let beyond_guard = remaining.as_ref().is_none_or(|r| r > &guard);
+    if selection.best.is_none() && selection.limit.is_none() && !selection.all && beyond_guard {
         return Err(Refused::TooMany {
-            total: total.clone(),
+            total: plan.sequence_count().cloned(),
             remaining,
         });
     }
@@ -116,12 +122,12 @@ pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Cho
         (None, Some(limit)) => limit,
         (None, None) => u64::MAX,
     };
-    let count = (&remaining).min(&BigUint::from(limit)).clone();
+    let count = remaining.map_or(BigUint::from(limit), |r| r.min(BigUint::from(limit)));
     let method = selection.best.map(|_| {
-        if remaining <= guard {
-            "exact: every feasible program compiled and timed".to_string()
-        } else {
+        if beyond_guard {
             format!("heuristic: the best of the first {PROGRAM_GUARD} programs in sequence order")
+        } else {
+            "exact: every feasible program compiled and timed".to_string()
         }
     });
     let count = u64::try_from(&count).unwrap_or(u64::MAX);
