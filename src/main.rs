@@ -306,6 +306,13 @@ fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitC
     }
 }
 
+/// Show why an output was not written, as a diagnostic without a source, and fail.
+fn unwritten(e: asmc::io::WriteError) -> ExitCode {
+    let none = SourceFile::new("", "");
+    eprint!("{}", diagnostics::render(&none, &[Box::new(e)], style()));
+    ExitCode::FAILURE
+}
+
 fn check(path: &str, format: Format) -> ExitCode {
     let file = match read(path, format) {
         Ok(file) => file,
@@ -355,10 +362,9 @@ fn fmt(path: &str, check: bool, write: bool) -> ExitCode {
             return ExitCode::FAILURE;
         }
         if formatted != file.text
-            && let Err(e) = asmc::io::write_atomic(Path::new(path), formatted.as_bytes())
+            && let Err(e) = asmc::io::rewrite_source(Path::new(path), &file.text, &formatted)
         {
-            eprintln!("error: cannot write `{path}`: {e}");
-            return ExitCode::FAILURE;
+            return unwritten(e);
         }
         return ExitCode::SUCCESS;
     }
@@ -497,8 +503,7 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
     match output {
         Some(out) => {
             if let Err(e) = asmc::io::write_atomic(out, text.as_bytes()) {
-                eprintln!("error: cannot write `{}`: {e}", out.display());
-                return ExitCode::FAILURE;
+                return unwritten(e);
             }
         }
         None => print!("{text}"),
@@ -705,12 +710,9 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         index.push('\n');
     }
     files.push(("index.txt".into(), index));
-    // Replace only a directory of earlier programs.
-    let earlier =
-        |name: &str| name == "index.txt" || name.starts_with("seq-") && name.ends_with(".asm");
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, earlier) {
-        eprintln!("error: cannot write `{}`: {e}", dir.display());
-        return ExitCode::FAILURE;
+    // Replaces only a directory of earlier programs (its manifest says so).
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, "resequence") {
+        return unwritten(e);
     }
     eprintln!(
         "{}: {} of {total} feasible programs written to {}{}",
@@ -746,11 +748,9 @@ fn render(path: &str, dir: &Path) -> ExitCode {
         "scene.glb".into(),
         asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
     ));
-    // Replace only a directory of earlier pictures.
-    let ours: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, |name| ours.iter().any(|o| o == name)) {
-        eprintln!("error: cannot write `{}`: {e}", dir.display());
-        return ExitCode::FAILURE;
+    // Replaces only a directory of earlier pictures (its manifest says so).
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, "render") {
+        return unwritten(e);
     }
     let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
     eprintln!(

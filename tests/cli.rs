@@ -305,10 +305,13 @@ fn resequence_counts_writes_and_refuses_too_many() {
 
     let dir = scratch("reseq");
     let target = dir.join("out");
-    std::fs::create_dir_all(&target).expect("an old directory");
-    // An earlier run's program is replaced with the whole directory.
-    std::fs::write(target.join("seq-0099.asm"), "old").expect("write");
     let t = target.to_str().expect("utf-8");
+    // An earlier run's output (its manifest says so) is replaced as a whole.
+    let earlier = asmc(
+        &["resequence", "examples/sample4.asm", "--skip", "3", "-o", t],
+        None,
+    );
+    assert_eq!(earlier.status.code(), Some(0));
     let run = asmc(&["resequence", "examples/sample4.asm", "-o", t], None);
     assert_eq!(
         run.status.code(),
@@ -324,6 +327,7 @@ fn resequence_counts_writes_and_refuses_too_many() {
     assert_eq!(
         names,
         [
+            ".asmc-manifest",
             "index.txt",
             "seq-0001.asm",
             "seq-0002.asm",
@@ -524,8 +528,8 @@ fn resequence_lists_sequences_the_robot_cannot_do_and_writes_the_others() {
     );
     assert_eq!(
         std::fs::read_dir(&out).expect("list").count(),
-        3,
-        "two programs and the index"
+        4,
+        "two programs, the index and the manifest"
     );
 }
 

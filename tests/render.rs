@@ -384,6 +384,7 @@ fn asmc_render_writes_the_directory() {
     assert_eq!(
         written,
         [
+            ".asmc-manifest",
             "cg.dot",
             "cg.svg",
             "joints.svg",
