@@ -110,7 +110,14 @@ pub(crate) enum Kind {
 fn remove(path: &Path, kind: Kind) {
     match std::fs::symlink_metadata(path) {
         Ok(m) if m.is_dir() && kind == Kind::Tree => {
-            let _ = std::fs::remove_dir_all(path);
+            // Another thread may still be adding files (a signal's cleanup):
+            // once the directory itself is gone, nothing more can be.
+            for _ in 0..100 {
+                match std::fs::remove_dir_all(path) {
+                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => continue,
+                    _ => break,
+                }
+            }
         }
         Ok(m) if m.is_dir() => {
             let _ = std::fs::remove_dir(path);
