@@ -133,6 +133,7 @@ fn remove(path: &Path, kind: Kind) {
 /// removed, in the order made: what a signal removes before the process exits.
 static LIVE: Mutex<Vec<(u64, PathBuf, Kind)>> = Mutex::new(Vec::new());
 static NEXT: AtomicU64 = AtomicU64::new(0);
+#[cfg(unix)]
 static HANDLER: Once = Once::new();
 
 /// A temporary entry registered for removal on a signal, until dropped.

@@ -83,7 +83,7 @@ impl OutputDir {
         let path = self.temp.join(name);
         let written = create_new(&path).and_then(|mut file| {
             file.write_all(bytes)?;
-            file.sync_all()
+            sys::sync_file(&file)
         });
         written.map_err(|e| WriteError::io(&self.shown.join(name), &e))?;
         self.files.insert(name.to_string(), Entry::of(bytes));
@@ -102,7 +102,7 @@ impl OutputDir {
                 file.write_all(text.as_bytes())?;
                 file.sync_all()
             })
-            .and_then(|()| sys::sync_dir(&self.temp));
+            .and_then(|()| sys::sync_tree(&self.temp));
         written.map_err(|e| WriteError::io(&self.shown, &e))?;
         replaceable(&self.target, &self.shown, &self.owner)?;
         let (dir, name) = split(&self.target, &self.shown)?;

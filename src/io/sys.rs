@@ -96,6 +96,27 @@ pub(crate) fn open_for_writing(path: &Path) -> std::io::Result<Option<File>> {
     }
 }
 
+/// Flush a file written into a temporary directory: where [`sync_tree`]
+/// flushes the whole file system at once, nothing now (one `syncfs` instead of
+/// a journal commit per file: 1 000 files took 5 s more, one by one).
+pub(crate) fn sync_file(file: &File) -> std::io::Result<()> {
+    if cfg!(any(target_os = "linux", target_os = "android")) {
+        Ok(())
+    } else {
+        file.sync_all()
+    }
+}
+
+/// Flush a temporary directory, its entries and (with [`sync_file`]) every
+/// file written into it.
+pub(crate) fn sync_tree(dir: &Path) -> std::io::Result<()> {
+    #[cfg(any(target_os = "linux", target_os = "android"))]
+    {
+        rustix::fs::syncfs(File::open(dir)?)?;
+    }
+    sync_dir(dir)
+}
+
 /// Flush a directory's entries (a rename into it, a new file) to the disk.
 pub(crate) fn sync_dir(dir: &Path) -> std::io::Result<()> {
     #[cfg(unix)]
