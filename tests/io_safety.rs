@@ -4,6 +4,8 @@
 //! `ASMC_BIN=/path/to/asmc` runs the same tests against another binary (an
 //! older asmc, to see them fail).
 
+#![cfg(unix)]
+
 use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::Path;
 use std::process::{Command, Output, Stdio};

@@ -127,10 +127,10 @@ impl OutputDir {
         })
         .map_err(fail)?;
         self.committed = true;
-        let old_live = old.clone().map(|old| debris::track(old, Kind::Tree));
-        sys::sync_dir(&dir).map_err(fail)?;
         self.parents.keep();
+        let synced = sys::sync_dir(&dir).map_err(fail);
         if let Some(old) = old {
+            let _live = debris::track(old.clone(), Kind::Tree);
             std::fs::remove_dir_all(&old).map_err(|e| WriteError::Unwritable {
                 path: self.shown.display().to_string(),
                 reason: format!(
@@ -140,8 +140,7 @@ impl OutputDir {
                 ),
             })?;
         }
-        drop(old_live);
-        Ok(())
+        synced
     }
 }
 
@@ -266,5 +265,28 @@ impl Drop for Parents {
         for (path, _) in self.made.drain(..).rev() {
             let _ = std::fs::remove_dir(&path);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_output_dir_can_be_handed_to_a_writer_thread() {
+        fn send<T: Send>() {}
+        send::<OutputDir>();
+    }
+
+    #[test]
+    fn dot_dot_after_a_directory_to_make_is_taken_lexically() {
+        let tmp = std::env::temp_dir().join(format!("asmc-parents-{}", std::process::id()));
+        std::fs::create_dir_all(&tmp).expect("scratch");
+        let (dir, parents) = Parents::make(&tmp.join("x/../y/./z"), &tmp).expect("made");
+        assert_eq!(dir, tmp.join("y/z"));
+        assert!(tmp.join("y/z").is_dir() && !tmp.join("x").exists());
+        drop(parents);
+        assert!(!tmp.join("y").exists(), "removed again, not committed");
+        std::fs::remove_dir_all(&tmp).expect("clean up");
     }
 }
