@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! asmc manifest 1 resequence
-//! 2c26b46b68ffc68ff99b453c1d30413413422d706483bfa0f98a5e886266e7ae 1234 index.txt
+//! 2c26b46b68ffc68ff99b453c1d30413413422d706483bfa0f98a5e886266e7ae 3 index.txt
 //! ```
 
 use super::WriteError;
