@@ -295,8 +295,10 @@ fn output_failed(what: &str, e: &std::io::Error) -> ExitCode {
     if e.kind() == std::io::ErrorKind::BrokenPipe {
         return ExitCode::from(BROKEN_PIPE);
     }
-    say!("error: cannot write {what}: {e}");
-    ExitCode::FAILURE
+    unwritten(asmc::io::WriteError::Unwritable {
+        path: what.to_string(),
+        reason: e.to_string(),
+    })
 }
 
 /// Read the source, or report why it cannot be read.
@@ -349,6 +351,14 @@ fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitC
     }
 }
 
+/// Show why an output was not written, as a diagnostic without a source, and fail.
+fn unwritten(e: asmc::io::WriteError) -> ExitCode {
+    let none = SourceFile::new("", "");
+    let _ =
+        std::io::stderr().write_all(diagnostics::render(&none, &[Box::new(e)], style()).as_bytes());
+    ExitCode::FAILURE
+}
+
 fn check(path: &str, format: Format) -> ExitCode {
     let file = match read(path, format) {
         Ok(file) => file,
@@ -398,10 +408,9 @@ fn fmt(path: &str, check: bool, write: bool) -> ExitCode {
             return ExitCode::FAILURE;
         }
         if formatted != file.text
-            && let Err(e) = asmc::io::write_atomic(Path::new(path), formatted.as_bytes())
+            && let Err(e) = asmc::io::rewrite_source(Path::new(path), &file.text, &formatted)
         {
-            say!("error: cannot write `{path}`: {e}");
-            return ExitCode::FAILURE;
+            return unwritten(e);
         }
         return ExitCode::SUCCESS;
     }
@@ -560,10 +569,8 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
     };
     match output {
         Some(out) => {
-            let mut text = Vec::new();
-            let written = write(&mut text).and_then(|()| asmc::io::write_atomic(out, &text));
-            if let Err(e) = written {
-                return output_failed(&format!("`{}`", out.display()), &e);
+            if let Err(e) = asmc::io::write_atomic_with(out, write) {
+                return unwritten(e);
             }
         }
         None => {
@@ -673,7 +680,13 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
             let _ = write!(std::io::stderr(), "\r  {n} programs checked and compiled");
         }
     };
-    let mut files: Vec<(String, String)> = Vec::new();
+    // The directory is claimed (locked, and checked to be replaceable) before
+    // any work; the programs go into it as they come.
+    let mut out = match asmc::io::OutputDir::create(dir, "resequence") {
+        Ok(out) => out,
+        Err(e) => return unwritten(e),
+    };
+    let mut written = 0usize;
     let mut index = method
         .as_ref()
         .map_or(String::new(), |m| format!("# {m}\n"));
@@ -685,7 +698,8 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
                 let order_line = p.text.lines().next().unwrap_or("");
                 let order_line = order_line.trim_start_matches("// ");
                 index.push_str(&format!("{order_line}   {:.3} s\n", p.cycle));
-                files.push((names.name(number, files.len()), p.text));
+                out.add(&names.name(number, written), p.text.as_bytes())?;
+                written += 1;
             }
             Err(failure) => {
                 // Feasible by the precedences, but not for this robot: reported, skipped.
@@ -703,7 +717,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
                 ));
             }
         }
-        Ok::<(), std::io::Error>(())
+        Ok(())
     });
     if interactive {
         say!();
@@ -712,19 +726,14 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
         Ok(()) => {}
         // A worker that panicked has been reported by the hook; nothing is written.
         Err(Stopped::Panicked) => return ExitCode::from(101),
-        Err(Stopped::Taking(e)) => return output_failed(&format!("`{}`", dir.display()), &e),
+        Err(Stopped::Taking(e)) => return unwritten(e),
     }
     index.push_str(&failed);
-    let written = files.len();
-    files.push(("index.txt".into(), index));
-    // Replace only a directory of earlier programs.
-    let earlier = |name: &str| {
-        name == "index.txt"
-            || (name.starts_with("seq-") || name.starts_with("prog-")) && name.ends_with(".asm")
-    };
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, earlier) {
-        say!("error: cannot write `{}`: {e}", dir.display());
-        return ExitCode::FAILURE;
+    if let Err(e) = out
+        .add("index.txt", index.as_bytes())
+        .and_then(|()| out.commit())
+    {
+        return unwritten(e);
     }
     say!(
         "{}: {written} of {total} feasible programs written to {}{}",
@@ -791,11 +800,9 @@ fn render(path: &str, dir: &Path) -> ExitCode {
         "scene.glb".into(),
         asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
     ));
-    // Replace only a directory of earlier pictures.
-    let ours: Vec<String> = files.iter().map(|(name, _)| name.clone()).collect();
-    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, |name| ours.iter().any(|o| o == name)) {
-        say!("error: cannot write `{}`: {e}", dir.display());
-        return ExitCode::FAILURE;
+    // Replaces only a directory of earlier pictures (its manifest says so).
+    if let Err(e) = asmc::io::write_dir_atomic(dir, &files, "render") {
+        return unwritten(e);
     }
     let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
     say!(

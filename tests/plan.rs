@@ -54,7 +54,7 @@ fn sample4_matches_figure_5_3() {
         ]
     );
     assert_eq!(p.matrices.geometric_checks, 6);
-    assert_eq!(p.counts.sequences, BigUint::from(5u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(5u32)));
     assert_eq!(
         p.constraints(),
         vec![
@@ -95,7 +95,7 @@ fn random8_matches_figure_6_5() {
     assert_eq!(p.matrices.im, im);
     assert_eq!(p.matrices.cm, cm);
     assert_eq!(p.matrices.geometric_checks, 16);
-    assert_eq!(p.counts.sequences, BigUint::from(48u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(48u32)));
 }
 
 #[test]
@@ -105,7 +105,7 @@ fn best7_is_one_sequence_after_six_checks() {
     // other pair (the thesis' 7 likely counts the table–P1 relation too).
     let p = plan("best7");
     assert_eq!(p.matrices.geometric_checks, 6);
-    assert_eq!(p.counts.sequences, BigUint::from(1u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(1u32)));
     assert_eq!(sequences(&p).len(), 1);
 }
 
@@ -113,7 +113,7 @@ fn best7_is_one_sequence_after_six_checks() {
 fn worst7_is_every_order_after_twenty_one_checks() {
     let p = plan("worst7");
     assert_eq!(p.matrices.geometric_checks, 21);
-    assert_eq!(p.counts.sequences, BigUint::from(5040u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(5040u32)));
     assert_eq!(sequences(&p).len(), 5040);
 }
 
@@ -147,7 +147,7 @@ fn pendulum_matches_figure_6_10() {
     assert_eq!(p.matrices.im, im);
     assert_eq!(p.matrices.cm, cm);
     assert_eq!(p.matrices.geometric_checks, 30);
-    assert_eq!(p.counts.sequences, BigUint::from(840u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(840u32)));
 }
 
 #[test]
@@ -271,5 +271,5 @@ fn declaration_order_does_not_change_the_plan() {
     let original = plan("sample4");
     assert_eq!(p.parts, original.parts);
     assert_eq!(p.matrices, original.matrices);
-    assert_eq!(p.counts.sequences, BigUint::from(5u32));
+    assert_eq!(p.sequence_count(), Some(&BigUint::from(5u32)));
 }

@@ -149,7 +149,7 @@ pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> 
     nodes.push(json!({"name": model.table.name, "mesh": 0}));
 
     // The samples and, at each, the tool pose and the part in the gripper.
-    let samples = trajectory.sample(rate);
+    let samples = trajectory.sample(trajectory.picture_rate(rate));
     let times: Vec<f32> = samples.iter().map(|s| s.time as f32).collect();
     let tools: Vec<kin::ToolPose> = samples
         .iter()

@@ -795,7 +795,8 @@ fn ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 }
 
 /// For each joint, a plot of its position (solid) and velocity (dashed, on
-/// its own axis at the right) against time, sampled at [`JOINT_RATE`]; a
+/// its own axis at the right) against time, sampled at [`JOINT_RATE`] (lower
+/// for a cycle so long that it would draw more than 100 000 samples); a
 /// vertical line where the task changes, labelled with the task.
 pub fn joints_svg(trajectory: &Trajectory) -> String {
     const WIDTH: f64 = 960.0;
@@ -806,7 +807,8 @@ pub fn joints_svg(trajectory: &Trajectory) -> String {
     const FOOT: f64 = 40.0;
     const TOP: f64 = 44.0;
 
-    let samples = trajectory.sample(JOINT_RATE);
+    let rate = trajectory.picture_rate(JOINT_RATE);
+    let samples = trajectory.sample(rate);
     let joints = &trajectory.robot.joints;
     let duration = trajectory.duration();
     let span_t = if duration > 0.0 { duration } else { 1.0 };
@@ -824,8 +826,9 @@ pub fn joints_svg(trajectory: &Trajectory) -> String {
         &mut svg,
         LEFT,
         &format!(
-            "Joint motion: {} joints, cycle {duration:.3} s, sampled at {JOINT_RATE} Hz",
-            joints.len()
+            "Joint motion: {} joints, cycle {duration:.3} s, sampled at {} Hz",
+            joints.len(),
+            (rate * 1000.0).round() / 1000.0
         ),
     );
     for (k, joint) in joints.iter().enumerate() {

@@ -174,6 +174,12 @@ impl Trajectory {
         }
     }
 
+    /// `rate`, or a lower one at which the cycle has at most
+    /// [`PICTURE_SAMPLES`] samples: what a picture of a long cycle is drawn at.
+    pub fn picture_rate(&self, rate: f64) -> f64 {
+        rate.min(PICTURE_SAMPLES / self.duration().max(1e-9))
+    }
+
     /// Every sample at `rate` Hz, collected (for the pictures and the tests).
     pub fn sample(&self, rate: f64) -> Vec<Sample> {
         self.samples(rate).collect()
@@ -229,6 +235,9 @@ impl Iterator for Samples<'_> {
 
 /// The most samples a trajectory file holds.
 pub const MAX_SAMPLES: u64 = 10_000_000;
+
+/// The most samples a picture draws (a joint plot, an animation).
+pub const PICTURE_SAMPLES: f64 = 100_000.0;
 
 impl Trajectory {
     /// The number of samples at `rate` Hz, or why a file of them is refused
