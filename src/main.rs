@@ -557,7 +557,7 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
     // The samples are bounded before any is computed, then streamed.
     let count = match trajectory.samples_within_limit(rate, model.program.head) {
         Ok(count) => count,
-        Err(e) => return report(&file, &diagnostics::boxed(vec![e]), Format::Human),
+        Err(e) => return report(&file, &diagnostics::boxed(vec![*e]), Format::Human),
     };
     let write = |w: &mut dyn Write| {
         let samples = trajectory.samples(rate);
@@ -676,7 +676,7 @@ fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let interactive = std::io::stderr().is_terminal();
     let progress = |n: usize| {
-        if interactive && n % 10 == 0 {
+        if interactive && n.is_multiple_of(10) {
             let _ = write!(std::io::stderr(), "\r  {n} programs checked and compiled");
         }
     };

@@ -8,10 +8,11 @@
 //! part already there is dropped (the `place` that follows approaches from
 //! the clearance height anyway), and the program says so in a comment.
 //!
-//! [`program`] makes one program; [`run`] chooses the sequences (a window,
-//! the best by cycle time, or the larger-first rule), compiles them on all
-//! cores and hands them over in order, one at a time, so that any number of
-//! programs is written in memory independent of their number.
+//! [`program`] makes one program; [`choose`] picks the sequences (a window,
+//! the best by cycle time, or the larger-first rule) and [`compile_all`]
+//! compiles them on all cores and hands them over in order, one at a time,
+//! so that any number of programs is written in memory independent of their
+//! number.
 
 mod program;
 mod run;

@@ -246,18 +246,18 @@ impl Trajectory {
         &self,
         rate: f64,
         span: crate::syntax::Span,
-    ) -> Result<u64, KinError> {
+    ) -> Result<u64, Box<KinError>> {
         let samples = self.sample_count(rate);
         if samples <= MAX_SAMPLES {
             return Ok(samples);
         }
-        Err(KinError::TooManySamples {
+        Err(Box::new(KinError::TooManySamples {
             cycle: format!("{:.3} s", self.duration()),
             rate: format!("{rate}"),
             samples,
             limit: MAX_SAMPLES,
             span,
-        })
+        }))
     }
 }
 
