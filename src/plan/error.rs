@@ -49,4 +49,18 @@ pub enum PlanError {
         #[label("in this program")]
         span: Span,
     },
+
+    #[error("the program has {parts} parts; the planner takes at most {limit}")]
+    #[diagnostic(
+        code(asmc::E0404),
+        help(
+            "the intersection and precedence matrices have a cell for every pair of parts ({parts} × {parts}); plan sub-assemblies of at most {limit} parts in files of their own"
+        )
+    )]
+    TooManyParts {
+        parts: usize,
+        limit: usize,
+        #[label("{parts} tasks")]
+        span: Span,
+    },
 }

@@ -24,6 +24,10 @@ use crate::sema::model::{Model, OpKind, PartId, Support};
 use crate::syntax::Span;
 use count::Counts;
 
+/// The most parts planned: IM and CM hold a byte per pair of parts each, about
+/// 540 MB at this size (and 10 000 parts plan in about 8 s).
+pub const MAX_PARTS: usize = 16_384;
+
 /// The plan of a checked program.
 #[derive(Clone, Debug)]
 pub struct Plan {
@@ -74,6 +78,13 @@ impl Plan {
 /// Plan a checked program whose scene is built: the plan and its warnings.
 pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<PlanError>> {
     let n = model.parts.len();
+    if n > MAX_PARTS {
+        return Err(vec![PlanError::TooManyParts {
+            parts: n,
+            limit: MAX_PARTS,
+            span: model.program.head,
+        }]);
+    }
     // The thesis' IM has a table row of −1 (deduced) where several parts
     // stand on the table (Fig. 5.3, 6.5) and −9 (never applies) where the
     // assembly stands on one base part (Fig. 6.10).
