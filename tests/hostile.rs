@@ -1,0 +1,200 @@
+//! Hostile inputs (issue 20): generated programs built to exhaust the compiler — deep nesting,
+//! exponential expansion, quadratic paths, huge lines. Each is written to a temporary file and
+//! run through the built `asmc` under a wall-clock bound ([`TIME_LIMIT`], then killed) and an
+//! address-space bound ([`MEMORY_LIMIT`], `setrlimit(RLIMIT_AS)` in the child); the case then
+//! asserts on the exit status and the diagnostic code. A panic (exit 101), an abort (SIGABRT,
+//! e.g. a stack overflow or a failed allocation) or a kill is always a failure.
+//!
+//! The bounds are generous ceilings, not speed claims: speed is measured side by side (see
+//! `docs/testing.md`). A case must finish in about two seconds once the fix is in.
+//! Add a case: generate the source, `let run = hostile("name", &source, &["check"]);`, then
+//! `run.assert_error("asmc::E0020")` (or `assert_clean`).
+
+use std::io::Read;
+use std::os::unix::process::CommandExt;
+use std::path::PathBuf;
+use std::process::{Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+/// The child is killed after this long.
+const TIME_LIMIT: Duration = Duration::from_secs(20);
+
+/// The child's address space: 2 GB, room for the 512 MB stack of the thread `main` runs the
+/// phases on, the binary and the allocations a sane input needs.
+const MEMORY_LIMIT: u64 = 2 << 30;
+
+/// What one bounded run of `asmc` gave.
+struct Run {
+    name: String,
+    status: ExitStatus,
+    /// Killed on reaching [`TIME_LIMIT`].
+    timed_out: bool,
+    elapsed: Duration,
+    stdout: String,
+    stderr: String,
+}
+
+/// Write `source` to a temporary `.asm` file and run `asmc <args…> FILE` on it under the bounds.
+fn hostile(name: &str, source: &str, args: &[&str]) -> Run {
+    let path = scratch(name);
+    std::fs::write(&path, source).expect("the input is written");
+    let mut command = Command::new(env!("CARGO_BIN_EXE_asmc"));
+    command
+        .env("NO_COLOR", "1")
+        .args(args)
+        .arg(&path)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    // SAFETY: setrlimit is async-signal-safe; nothing else runs between fork and exec.
+    unsafe {
+        command.pre_exec(|| {
+            let limit = libc::rlimit {
+                rlim_cur: MEMORY_LIMIT as libc::rlim_t,
+                rlim_max: MEMORY_LIMIT as libc::rlim_t,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let start = Instant::now();
+    let mut child = command.spawn().expect("asmc starts");
+    // Read both pipes while waiting, so a long diagnostic cannot block the child.
+    let reader = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            String::from_utf8_lossy(&bytes).into_owned()
+        })
+    };
+    let stdout = reader(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let stderr = reader(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let mut timed_out = false;
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("asmc can be waited for") {
+            break status;
+        }
+        if start.elapsed() > TIME_LIMIT {
+            timed_out = true;
+            let _ = child.kill();
+            break child.wait().expect("the killed asmc is reaped");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let elapsed = start.elapsed();
+    let _ = std::fs::remove_file(&path);
+    Run {
+        name: name.to_string(),
+        status,
+        timed_out,
+        elapsed,
+        stdout: stdout.join().expect("stdout is read"),
+        stderr: stderr.join().expect("stderr is read"),
+    }
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("hostile");
+    std::fs::create_dir_all(&dir).expect("the scratch directory is created");
+    dir.join(format!("{name}.asm"))
+}
+
+impl Run {
+    /// The start of stderr, enough to see what happened without flooding the test output.
+    fn excerpt(&self) -> String {
+        self.stderr.chars().take(3000).collect()
+    }
+
+    /// It ended by itself, neither killed, nor aborted, nor panicking.
+    fn assert_bounded(&self) {
+        use std::os::unix::process::ExitStatusExt;
+        assert!(
+            !self.timed_out,
+            "{}: killed after {:?}; stderr: {}",
+            self.name,
+            TIME_LIMIT,
+            self.excerpt()
+        );
+        assert_eq!(
+            self.status.signal(),
+            None,
+            "{}: ended by a signal (6 is an abort: a stack overflow or an allocation failing \
+             under the {MEMORY_LIMIT}-byte bound) after {:?}; stderr: {}",
+            self.name,
+            self.elapsed,
+            self.excerpt()
+        );
+        assert_ne!(
+            self.status.code(),
+            Some(101),
+            "{}: panicked; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+
+    /// It failed with exit status 1 and reported `code`.
+    fn assert_error(&self, code: &str) {
+        self.assert_bounded();
+        assert_eq!(
+            self.status.code(),
+            Some(1),
+            "{}: exit status; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+        assert!(
+            self.stderr.contains(code),
+            "{}: `{code}` is not reported; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+
+    /// It succeeded, with exit status 0.
+    fn assert_clean(&self) {
+        self.assert_bounded();
+        assert_eq!(
+            self.status.code(),
+            Some(0),
+            "{}: exit status; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+}
+
+/// `units mm deg` and the lines given.
+fn program(lines: impl IntoIterator<Item = String>) -> String {
+    let mut source = String::from("units mm deg\n");
+    for line in lines {
+        source.push_str(&line);
+        source.push('\n');
+    }
+    source
+}
+
+#[test]
+fn the_harness_runs_a_clean_file_and_sees_an_error() {
+    let clean = hostile(
+        "harness_clean",
+        &program(["part P = box(1, 2, 3)".to_string()]),
+        &["check"],
+    );
+    clean.assert_clean();
+    assert_eq!(clean.stdout, "");
+    let misspelt = hostile(
+        "harness_misspelt",
+        &program([
+            "solid Pin = box(1, 1, 1)".to_string(),
+            "part P = Pinn".to_string(),
+        ]),
+        &["check"],
+    );
+    misspelt.assert_error("asmc::E0101");
+    assert!(misspelt.stderr.contains("did you mean `Pin`?"));
+}
