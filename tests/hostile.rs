@@ -71,8 +71,18 @@ fn hostile(name: &str, source: &str, args: &[&str]) -> Run {
             String::from_utf8_lossy(&bytes).into_owned()
         })
     };
-    let stdout = reader(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
-    let stderr = reader(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let stdout = reader(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let stderr = reader(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
     let mut timed_out = false;
     let status = loop {
         if let Some(status) = child.try_wait().expect("asmc can be waited for") {
@@ -197,4 +207,54 @@ fn the_harness_runs_a_clean_file_and_sees_an_error() {
     );
     misspelt.assert_error("asmc::E0101");
     assert!(misspelt.stderr.contains("did you mean `Pin`?"));
+}
+
+// ───────────────────────────── depth ─────────────────────────────
+// Before the bounds, each of these overflowed the 512 MB stack (SIGABRT).
+
+#[test]
+fn three_hundred_thousand_nested_parentheses_are_e0020() {
+    let n = 300_000;
+    let source = program([format!(
+        "part P = {}box(1, 1, 1){}",
+        "(".repeat(n),
+        ")".repeat(n)
+    )]);
+    let run = hostile("nested_parentheses", &source, &["check"]);
+    run.assert_error("asmc::E0020");
+    assert!(run.stderr.contains("nested more than 256 deep"));
+    // The printer reads the same file first: the same bound, the same code.
+    hostile("nested_parentheses_fmt", &source, &["fmt"]).assert_error("asmc::E0020");
+}
+
+#[test]
+fn two_hundred_thousand_nested_differences_are_e0020() {
+    let n = 200_000;
+    let source = program([format!(
+        "part P = {}box(1, 1, 1){}",
+        "box(1, 1, 1) - (".repeat(n),
+        ")".repeat(n)
+    )]);
+    hostile("nested_differences", &source, &["check"]).assert_error("asmc::E0020");
+}
+
+#[test]
+fn a_chain_of_a_hundred_thousand_intersections_is_e0021() {
+    // 10⁶ terms fail the same way, after 17 s of pest reading 13 MB; 10⁵ keep the case short.
+    let source = program([format!(
+        "part P = box(1, 1, 1){}",
+        " & box(1, 1, 1)".repeat(100_000)
+    )]);
+    let run = hostile("intersection_chain", &source, &["check"]);
+    run.assert_error("asmc::E0021");
+    assert!(run.stderr.contains("more than 1024 operations deep"));
+}
+
+#[test]
+fn a_chain_of_a_hundred_thousand_placements_is_e0021() {
+    let source = program([format!(
+        "part P = box(1, 1, 1){}",
+        " @ translate(0, 0, 0)".repeat(100_000)
+    )]);
+    hostile("placement_chain", &source, &["fmt"]).assert_error("asmc::E0021");
 }

@@ -77,6 +77,32 @@ pub enum SyntaxError {
         span: Span,
     },
 
+    #[error("brackets are nested more than {limit} deep")]
+    #[diagnostic(
+        code(asmc::E0020),
+        help(
+            "at most {limit} `(`, `[` and `{{` may be open at once; give an inner solid a name with `solid Name = …` and use the name"
+        )
+    )]
+    NestingTooDeep {
+        limit: usize,
+        #[label("one bracket too many")]
+        span: Span,
+    },
+
+    #[error("the solid expression is more than {limit} operations deep")]
+    #[diagnostic(
+        code(asmc::E0021),
+        help(
+            "an expression's tree may be at most {limit} Booleans and placements deep; split a long chain into named solids (`solid Holes = … + …`) and combine the names"
+        )
+    )]
+    ExpressionTooDeep {
+        limit: usize,
+        #[label("one operation too many")]
+        span: Span,
+    },
+
     #[error("internal error: the parser built a tree the compiler does not understand ({detail})")]
     #[diagnostic(
         code(asmc::E0099),

@@ -8,6 +8,7 @@ mod args;
 pub mod ast;
 mod comments;
 pub mod error;
+mod limits;
 mod parser;
 pub mod printer;
 mod span;

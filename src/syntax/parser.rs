@@ -7,6 +7,7 @@ use super::args::{ArgValue, PrimitiveArgs};
 use super::ast::*;
 use super::comments::CommentQueue;
 use super::error::SyntaxError;
+use super::limits::{self, MAX_CSG_DEPTH};
 use pest::Parser;
 use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
@@ -19,10 +20,15 @@ pub(crate) struct AsmParser;
 
 /// Parse a whole file. Returns every syntax diagnostic found.
 pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
-    pest::set_error_detail(true);
+    if let Some(err) = limits::check_nesting(source) {
+        return Err(vec![err]);
+    }
+    // pest's detailed errors (every token tried at the furthest position) cost
+    // an allocation per token attempt, about 20 µs a CSG term: parse without
+    // them (pest's default), and again with them only to describe an error.
     let pairs = match AsmParser::parse(Rule::file, source) {
         Ok(pairs) => pairs,
-        Err(err) => return Err(vec![SyntaxError::from_pest(&err, source)]),
+        Err(_) => return Err(vec![detailed_error(source)]),
     };
     let comments = CommentQueue::collect(pairs.clone().flatten(), source);
     let builder = Builder {
@@ -47,6 +53,25 @@ pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
 }
 
 type Result<T> = std::result::Result<T, SyntaxError>;
+
+/// The syntax error of a file that does not parse, with every expected token.
+///
+/// The detail switch is process-wide: the lock keeps it on for the whole of
+/// this parse however many threads report errors at once. A parse elsewhere
+/// that starts meanwhile only runs slower; its result is the same.
+fn detailed_error(source: &str) -> SyntaxError {
+    static DETAIL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _guard = DETAIL
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    pest::set_error_detail(true);
+    let result = AsmParser::parse(Rule::file, source).map(|_| ());
+    pest::set_error_detail(false);
+    match result {
+        Err(err) => SyntaxError::from_pest(&err, source),
+        Ok(()) => SyntaxError::malformed("a parse that failed passed again", Span::new(0, 0)),
+    }
+}
 
 struct Builder<'s> {
     source: &'s str,
@@ -517,57 +542,83 @@ impl Builder<'_> {
     // ─────────────────────────── CSG ───────────────────────────
 
     fn csg(&self, pair: Pair<'_, Rule>) -> Result<Csg> {
+        self.csg_deep(pair).map(|(csg, _)| csg)
+    }
+
+    /// An expression and the depth of its tree (a primary is 1). Building stops
+    /// at the first operator or placement that would make the tree deeper than
+    /// [`MAX_CSG_DEPTH`], so no deeper tree is ever built, walked or dropped.
+    fn csg_deep(&self, pair: Pair<'_, Rule>) -> Result<(Csg, usize)> {
+        let too_deep = |at: &Pair<'_, Rule>| SyntaxError::ExpressionTooDeep {
+            limit: MAX_CSG_DEPTH,
+            span: self.span(at),
+        };
         let terms = pair.into_inner().filter(|p| p.as_rule() != Rule::COMMENT);
         PRATT
             .map_primary(|p| self.csg_primary(p))
             .map_infix(|lhs, op, rhs| {
-                let (lhs, rhs) = (lhs?, rhs?);
+                let ((lhs, l), (rhs, r)) = (lhs?, rhs?);
+                let depth = 1 + l.max(r);
+                if depth > MAX_CSG_DEPTH {
+                    return Err(too_deep(&op));
+                }
                 let op = match op.as_rule() {
                     Rule::union_op => BoolOp::Union,
                     Rule::difference_op => BoolOp::Difference,
                     Rule::intersection_op => BoolOp::Intersection,
                     _ => return Err(unexpected(&op, "an expression")),
                 };
-                Ok(Csg {
+                let csg = Csg {
                     span: lhs.span.to(rhs.span),
                     kind: CsgKind::Boolean {
                         op,
                         lhs: Box::new(lhs),
                         rhs: Box::new(rhs),
                     },
-                })
+                };
+                Ok((csg, depth))
             })
             .map_postfix(|solid, placement| {
-                let solid = solid?;
+                let (solid, depth) = solid?;
+                if depth + 1 > MAX_CSG_DEPTH {
+                    return Err(too_deep(&placement));
+                }
                 let span = solid.span.to(self.span(&placement));
                 let transform = self.transform(
                     kids(placement)
                         .next()
                         .ok_or_else(|| SyntaxError::malformed("empty placement", span))?,
                 )?;
-                Ok(Csg {
+                let csg = Csg {
                     span,
                     kind: CsgKind::Transformed {
                         solid: Box::new(solid),
                         transform,
                     },
-                })
+                };
+                Ok((csg, depth + 1))
             })
             .parse(terms)
     }
 
-    fn csg_primary(&self, pair: Pair<'_, Rule>) -> Result<Csg> {
+    fn csg_primary(&self, pair: Pair<'_, Rule>) -> Result<(Csg, usize)> {
         let span = self.span(&pair);
         match pair.as_rule() {
-            Rule::primitive => Ok(Csg {
-                kind: CsgKind::Primitive(self.primitive(pair)?),
-                span,
-            }),
-            Rule::ident => Ok(Csg {
-                kind: CsgKind::Ref(self.ident(pair)),
-                span,
-            }),
-            Rule::csg => self.csg(pair),
+            Rule::primitive => Ok((
+                Csg {
+                    kind: CsgKind::Primitive(self.primitive(pair)?),
+                    span,
+                },
+                1,
+            )),
+            Rule::ident => Ok((
+                Csg {
+                    kind: CsgKind::Ref(self.ident(pair)),
+                    span,
+                },
+                1,
+            )),
+            Rule::csg => self.csg_deep(pair),
             _ => Err(unexpected(&pair, "an expression")),
         }
     }

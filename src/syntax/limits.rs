@@ -1,0 +1,109 @@
+//! Bounds on the shape of the text, checked so that no phase's recursion can
+//! exhaust the stack, however the file is written.
+//!
+//! The parser (pest) recurses once per open bracket, and every later phase
+//! (names, geometry, the printer) recurses once per level of a CSG tree. Both
+//! depths are bounded here with a diagnostic: bracket nesting before pest runs
+//! ([`check_nesting`], E0020), the depth of a CSG tree while it is built
+//! ([`MAX_CSG_DEPTH`], E0021).
+
+use super::error::SyntaxError;
+use super::span::Span;
+
+/// The most brackets (`(`, `[`, `{`) open at once. A program nests three or
+/// four; pest needs a few kilobytes of stack per level.
+pub const MAX_NESTING: usize = 256;
+
+/// The deepest CSG tree an expression may build: Booleans and placements
+/// along its longest branch (a chain `a - b - c` is as deep as it is long).
+pub const MAX_CSG_DEPTH: usize = 1024;
+
+/// E0020 at the first bracket that opens beyond [`MAX_NESTING`], if any.
+///
+/// Brackets inside comments and strings do not count, as in the grammar: a
+/// string ends at its closing quote or at the end of its line.
+pub fn check_nesting(source: &str) -> Option<SyntaxError> {
+    let bytes = source.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'(' | b'[' | b'{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Some(SyntaxError::NestingTooDeep {
+                        limit: MAX_NESTING,
+                        span: Span::new(i, i + 1),
+                    });
+                }
+            }
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                i = find(bytes, i + 2, b"\n").unwrap_or(bytes.len());
+                continue;
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                i = find(bytes, i + 2, b"*/").map_or(bytes.len(), |end| end + 2);
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < bytes.len() && !matches!(bytes[i], b'"' | b'\n' | b'\r') {
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
+/// The first position at or after `from` where `needle` starts.
+fn find(bytes: &[u8], from: usize, needle: &[u8]) -> Option<usize> {
+    bytes
+        .get(from..)?
+        .windows(needle.len())
+        .position(|w| w == needle)
+        .map(|at| from + at)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn nested(depth: usize) -> String {
+        format!(
+            "part P = {}box(1, 1, 1){}",
+            "(".repeat(depth),
+            ")".repeat(depth)
+        )
+    }
+
+    #[test]
+    fn nesting_up_to_the_limit_passes_and_one_more_fails() {
+        assert_eq!(check_nesting(&nested(MAX_NESTING - 1)), None);
+        // With `box(`, 256 parentheses around it open 257 levels, the last in `box(`.
+        let err = check_nesting(&nested(MAX_NESTING)).expect("257 levels");
+        let at = "part P = ".len() + MAX_NESTING + "box".len();
+        assert_eq!(
+            err,
+            SyntaxError::NestingTooDeep {
+                limit: MAX_NESTING,
+                span: Span::new(at, at + 1)
+            }
+        );
+    }
+
+    #[test]
+    fn brackets_in_comments_and_strings_do_not_count() {
+        let open = "(".repeat(MAX_NESTING + 1);
+        for text in [
+            format!("// {open}\npart P = box(1, 1, 1)"),
+            format!("/* {open} */ part P = box(1, 1, 1)"),
+            format!("program X on C {{ T \"{open}\\\"{open}\" {{ }} }}"),
+        ] {
+            assert_eq!(check_nesting(&text), None, "{text}");
+        }
+    }
+}
