@@ -258,3 +258,33 @@ fn a_chain_of_a_hundred_thousand_placements_is_e0021() {
     )]);
     hostile("placement_chain", &source, &["fmt"]).assert_error("asmc::E0021");
 }
+
+// ───────────────────────────── expansion ─────────────────────────────
+
+/// `solid S{i} = S{i-1} & S{i-1}`, `lines` times, and a part made of the last.
+fn doubling(lines: usize) -> String {
+    let mut source = vec!["solid S0 = box(1, 1, 1)".to_string()];
+    source.extend((1..=lines).map(|i| format!("solid S{i} = S{} & S{}", i - 1, i - 1)));
+    source.push(format!("part P = S{lines}"));
+    program(source)
+}
+
+#[test]
+fn solids_doubled_24_and_60_times_are_e0167() {
+    // Before: 24 lines (527 bytes) took 4.4 s and 2.3 GB; 60 ran out of memory.
+    for lines in [24, 60] {
+        let run = hostile(&format!("doubling_{lines}"), &doubling(lines), &["check"]);
+        run.assert_error("asmc::E0167");
+        // S13 is the first beyond the limit: 2¹⁴ − 1 nodes.
+        assert!(
+            run.stderr
+                .contains("expands to 16383 nodes, more than the 10000 allowed")
+        );
+    }
+}
+
+#[test]
+fn solids_doubled_12_times_check_clean() {
+    // 2¹³ − 1 = 8 191 nodes, within the limit.
+    hostile("doubling_12", &doubling(12), &["check"]).assert_clean();
+}

@@ -4,7 +4,9 @@ use super::region::Region;
 use super::stack::Stack;
 use crate::sema::model::{Pose, Solid};
 use crate::syntax::ast::Dim;
+use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 /// The largest distance (m, i.e. 0.01 mm) between a circle and the polygon
 /// standing for it: cylinders become inscribed regular polygons.
@@ -32,7 +34,31 @@ pub struct Unsupported {
 }
 
 /// The stack of a solid in its own frame.
+///
+/// An operand shared by several nodes (a named solid used twice) is built
+/// once: `S2 = S1 & S1` builds `S1` once, however deep the sharing goes.
 pub fn stack(solid: &Solid) -> Result<Stack, Unsupported> {
+    stack_shared(solid, &mut HashMap::new())
+}
+
+/// Stacks already built, by the address of their shared operand.
+type Built = HashMap<*const Solid, Result<Stack, Unsupported>>;
+
+fn operand(solid: &Arc<Solid>, built: &mut Built) -> Result<Stack, Unsupported> {
+    // Only an operand used more than once is worth keeping.
+    if Arc::strong_count(solid) == 1 {
+        return stack_shared(solid, built);
+    }
+    let key = Arc::as_ptr(solid);
+    if let Some(done) = built.get(&key) {
+        return done.clone();
+    }
+    let done = stack_shared(solid, built);
+    built.insert(key, done.clone());
+    done
+}
+
+fn stack_shared(solid: &Solid, built: &mut Built) -> Result<Stack, Unsupported> {
     Ok(match solid {
         Solid::Box { size } => Stack::prism(Region::rectangle(size[0], size[1]), 0.0, size[2]),
         Solid::Cylinder { radius, height } => Stack::prism(
@@ -41,10 +67,13 @@ pub fn stack(solid: &Solid) -> Result<Stack, Unsupported> {
             *height,
         ),
         Solid::Prism { polygon, height } => Stack::prism(Region::polygon(polygon), 0.0, *height),
-        Solid::Boolean { op, lhs, rhs } => stack(lhs)?.boolean(&stack(rhs)?, *op),
-        Solid::Translate { solid, offset } => stack(solid)?.translated(*offset),
+        Solid::Boolean { op, lhs, rhs } => {
+            let lhs = operand(lhs, built)?;
+            lhs.boolean(&operand(rhs, built)?, *op)
+        }
+        Solid::Translate { solid, offset } => operand(solid, built)?.translated(*offset),
         Solid::Rotate { solid, axis, angle } => {
-            let inner = stack(solid)?;
+            let inner = operand(solid, built)?;
             let angle = if axis.negative { -angle } else { *angle };
             let turns = angle.rem_euclid(TAU);
             let is = |target: f64| {
@@ -65,4 +94,28 @@ pub fn stack(solid: &Solid) -> Result<Stack, Unsupported> {
 /// origin, then moved to the pose's position.
 pub fn placed(stack: &Stack, pose: &Pose) -> Stack {
     stack.rotated_z(pose.yaw).translated(pose.position)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::ast::BoolOp;
+
+    #[test]
+    fn a_solid_shared_sixty_times_over_is_built_once_per_level() {
+        // Expanded, this is 2⁶⁰ boxes; shared, 60 Booleans of a box with itself.
+        let mut solid = Arc::new(Solid::Box {
+            size: [0.01, 0.02, 0.03],
+        });
+        for _ in 0..60 {
+            solid = Arc::new(Solid::Boolean {
+                op: BoolOp::Intersection,
+                lhs: solid.clone(),
+                rhs: solid,
+            });
+        }
+        let volume = stack(&solid).expect("no rotation").volume();
+        // 6 cm³, to the 2D engine's snapping (about 1e-9 relative).
+        assert!((volume - 6e-6).abs() < 6e-6 * 1e-8, "volume {volume}");
+    }
 }

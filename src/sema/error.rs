@@ -42,6 +42,20 @@ pub enum SemaError {
         help: String,
     },
 
+    #[error("the solid expands to {nodes} nodes, more than the {limit} allowed")]
+    #[diagnostic(
+        code(asmc::E0167),
+        help(
+            "each use of a named solid counts its whole tree: `S2 = S1 & S1` is twice the size of `S1`; a part of thousands of primitives is too large to check — simplify the shape"
+        )
+    )]
+    SolidTooLarge {
+        nodes: u64,
+        limit: u64,
+        #[label("{nodes} primitives, Booleans and placements with the named solids expanded")]
+        span: Span,
+    },
+
     #[error("the solid `{name}` is defined in terms of itself")]
     #[diagnostic(
         code(asmc::E0104),

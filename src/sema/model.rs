@@ -5,6 +5,7 @@
 //! the first task places (the thesis' P1), and the table is not a part.
 
 use crate::syntax::Span;
+use std::sync::Arc;
 
 /// A part's index in the taught order: `PartId(0)` is the thesis' P1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -44,6 +45,10 @@ pub struct Part {
 }
 
 /// A CSG solid with every length in metres and every angle in radians.
+///
+/// Operands are shared: every use of a named solid points at the one tree
+/// resolved for it, so the model is a DAG (`S2 = S1 & S1` holds `S1` once) and
+/// the geometry builds each shared operand once (`geom::build::stack`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Solid {
     /// `[0, x] × [0, y] × [0, z]`.
@@ -62,15 +67,15 @@ pub enum Solid {
     },
     Boolean {
         op: crate::syntax::ast::BoolOp,
-        lhs: Box<Solid>,
-        rhs: Box<Solid>,
+        lhs: Arc<Solid>,
+        rhs: Arc<Solid>,
     },
     Translate {
-        solid: Box<Solid>,
+        solid: Arc<Solid>,
         offset: [f64; 3],
     },
     Rotate {
-        solid: Box<Solid>,
+        solid: Arc<Solid>,
         axis: Axis,
         angle: f64,
     },

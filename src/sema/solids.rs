@@ -8,6 +8,14 @@ use crate::syntax::Span;
 use crate::syntax::ast::{Csg, CsgKind, Point2, PrimitiveKind, Quantity, SolidDecl, TransformKind};
 use crate::syntax::printer;
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+
+/// The most nodes (primitives, Booleans, placements) a solid may have with its
+/// named solids expanded, each use counted: the size of the tree the geometry
+/// would build were nothing shared. A part of a few thousand primitives is
+/// already more than its 2D Booleans can build in seconds (E0207); doubling a
+/// named solid 24 times reaches 2²⁴.
+pub const MAX_EXPANDED_NODES: u64 = 10_000;
 
 /// Resolves CSG expressions against the file's named solids.
 pub struct Solids<'a> {
@@ -25,7 +33,24 @@ pub struct Solids<'a> {
 #[derive(Clone)]
 enum State {
     InProgress,
-    Done(Option<Solid>),
+    Done(Option<Resolved>),
+}
+
+/// A resolved expression: its tree, shared, and its expanded size.
+#[derive(Clone)]
+struct Resolved {
+    solid: Arc<Solid>,
+    /// Nodes with named solids expanded, at most [`MAX_EXPANDED_NODES`].
+    nodes: u64,
+}
+
+impl Resolved {
+    fn new(solid: Solid, nodes: u64) -> Resolved {
+        Resolved {
+            solid: Arc::new(solid),
+            nodes,
+        }
+    }
 }
 
 impl<'a> Solids<'a> {
@@ -64,7 +89,9 @@ impl<'a> Solids<'a> {
 
     /// Resolve an expression; `None` when it has errors (already reported).
     pub fn resolve(&mut self, csg: &'a Csg, errors: &mut Vec<SemaError>) -> Option<Solid> {
-        self.resolve_in(csg, &mut Vec::new(), errors)
+        let resolved = self.resolve_in(csg, &mut Vec::new(), errors)?;
+        // The root alone is copied; its operands stay shared.
+        Some(Arc::unwrap_or_clone(resolved.solid))
     }
 
     fn resolve_in(
@@ -72,38 +99,69 @@ impl<'a> Solids<'a> {
         csg: &'a Csg,
         stack: &mut Vec<&'a str>,
         errors: &mut Vec<SemaError>,
-    ) -> Option<Solid> {
+    ) -> Option<Resolved> {
         match &csg.kind {
-            CsgKind::Primitive(p) => self.primitive(&p.kind, errors),
+            CsgKind::Primitive(p) => self
+                .primitive(&p.kind, errors)
+                .map(|solid| Resolved::new(solid, 1)),
             CsgKind::Ref(name) => self.reference(&name.name, name.span, stack, errors),
             CsgKind::Boolean { op, lhs, rhs } => {
                 let lhs = self.resolve_in(lhs, stack, errors);
                 let rhs = self.resolve_in(rhs, stack, errors);
-                Some(Solid::Boolean {
+                let (lhs, rhs) = (lhs?, rhs?);
+                let nodes = self.bounded(1 + lhs.nodes + rhs.nodes, csg.span, errors)?;
+                let solid = Solid::Boolean {
                     op: *op,
-                    lhs: Box::new(lhs?),
-                    rhs: Box::new(rhs?),
-                })
+                    lhs: lhs.solid,
+                    rhs: rhs.solid,
+                };
+                Some(Resolved::new(solid, nodes))
             }
             CsgKind::Transformed { solid, transform } => {
-                let solid = self.resolve_in(solid, stack, errors);
+                let inner = self.resolve_in(solid, stack, errors);
                 let transformed = match &transform.kind {
-                    TransformKind::Translate(p) => Solid::Translate {
-                        solid: Box::new(solid?),
-                        offset: p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors)),
-                    },
-                    TransformKind::Rotate { axis, angle } => Solid::Rotate {
-                        angle: self.units.si(angle, Kind::ANGLE, errors),
-                        solid: Box::new(solid?),
-                        axis: Axis {
-                            dim: axis.dim,
-                            negative: axis.negative,
-                        },
-                    },
+                    TransformKind::Translate(p) => {
+                        let offset = p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors));
+                        let inner = inner?;
+                        let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
+                        let solid = Solid::Translate {
+                            solid: inner.solid,
+                            offset,
+                        };
+                        Resolved::new(solid, nodes)
+                    }
+                    TransformKind::Rotate { axis, angle } => {
+                        let angle = self.units.si(angle, Kind::ANGLE, errors);
+                        let inner = inner?;
+                        let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
+                        let solid = Solid::Rotate {
+                            angle,
+                            solid: inner.solid,
+                            axis: Axis {
+                                dim: axis.dim,
+                                negative: axis.negative,
+                            },
+                        };
+                        Resolved::new(solid, nodes)
+                    }
                 };
                 Some(transformed)
             }
         }
+    }
+
+    /// `nodes` if within [`MAX_EXPANDED_NODES`]; else E0167 on the expression
+    /// that first goes beyond it (inner ones were within: one error).
+    fn bounded(&self, nodes: u64, span: Span, errors: &mut Vec<SemaError>) -> Option<u64> {
+        if nodes <= MAX_EXPANDED_NODES {
+            return Some(nodes);
+        }
+        errors.push(SemaError::SolidTooLarge {
+            nodes,
+            limit: MAX_EXPANDED_NODES,
+            span,
+        });
+        None
     }
 
     fn reference(
@@ -112,7 +170,7 @@ impl<'a> Solids<'a> {
         span: Span,
         stack: &mut Vec<&'a str>,
         errors: &mut Vec<SemaError>,
-    ) -> Option<Solid> {
+    ) -> Option<Resolved> {
         let Some(decl) = self.decls.get(name).copied() else {
             if self.part_names.contains(&name) {
                 errors.push(SemaError::WrongKind {
