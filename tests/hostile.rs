@@ -288,3 +288,112 @@ fn solids_doubled_12_times_check_clean() {
     // 2¹³ − 1 = 8 191 nodes, within the limit.
     hostile("doubling_12", &doubling(12), &["check"]).assert_clean();
 }
+
+/// A whole program: the `parts` (name, CSG), each placed on the table at the given position,
+/// in order, by a cylindrical robot that can reach them all.
+fn placed(parts: &[(String, String, [f64; 3])]) -> String {
+    let mut lines = vec!["units mm deg".to_string()];
+    lines.extend(
+        parts
+            .iter()
+            .map(|(name, csg, _)| format!("part {name} = {csg}")),
+    );
+    lines.extend(
+        [
+            "workcell Cell {",
+            "  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)",
+            "  robot Arm cylindrical {",
+            "    d1 600",
+            "    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2",
+            "    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2",
+            "    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2",
+            "  }",
+            "  gripper Grip opening 0..130 actuation 0.2 s",
+        ]
+        .map(String::from),
+    );
+    lines.extend(
+        parts
+            .iter()
+            .map(|(name, _, _)| format!("  stock {name} at (-300, 300, 0)")),
+    );
+    lines.push("}".into());
+    lines.push("program Build on Cell {".into());
+    for (i, (name, _, [x, y, z])) in parts.iter().enumerate() {
+        let on = if *z == 0.0 {
+            "Table".to_string()
+        } else {
+            parts[i - 1].0.clone()
+        };
+        lines.push(format!(
+            "  AT{} {{ pick {name} place {name} on {on} at ({x}, {y}, {z}) }}",
+            i + 1
+        ));
+    }
+    lines.push("}".into());
+    program_lines(lines)
+}
+
+fn program_lines(lines: Vec<String>) -> String {
+    lines.join("\n") + "\n"
+}
+
+// ───────────────────────────── quadratic paths ─────────────────────────────
+
+/// The corners of a regular polygon of `n` corners and radius 100 mm about (150, 150).
+fn circle(n: usize) -> String {
+    let corners: Vec<String> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            format!(
+                "({:.6}, {:.6})",
+                150.0 + 100.0 * a.cos(),
+                150.0 + 100.0 * a.sin()
+            )
+        })
+        .collect();
+    format!("[{}]", corners.join(", "))
+}
+
+#[test]
+fn a_prism_of_a_hundred_thousand_corners_is_checked_and_placed() {
+    // Before: 32 s in the polygon checks, every pair of corners and of edges compared.
+    let part = (
+        "P".to_string(),
+        format!("prism({}, h: 10)", circle(100_000)),
+        [200.0, 0.0, 0.0],
+    );
+    hostile("prism_100000", &placed(&[part]), &["check"]).assert_clean();
+}
+
+#[test]
+fn a_comb_of_a_hundred_and_fifty_thousand_corners_is_checked() {
+    // Before: 81 s. Teeth 1 mm wide and 10 mm high on a 1 mm spine.
+    let teeth = 150_000 / 4;
+    let mut corners = vec!["(0, -1)".to_string()];
+    for i in 0..teeth {
+        let x = 2 * i;
+        corners.extend([format!("({x}, 10)"), format!("({}, 10)", x + 1)]);
+        if i + 1 < teeth {
+            corners.extend([format!("({}, 0)", x + 1), format!("({}, 0)", x + 2)]);
+        }
+    }
+    corners.push(format!("({}, -1)", 2 * teeth - 1));
+    let source = program([format!("part P = prism([{}], h: 10)", corners.join(", "))]);
+    hostile("comb_150000", &source, &["check"]).assert_clean();
+}
+
+#[test]
+fn a_self_crossing_prism_of_a_hundred_thousand_corners_is_e0122() {
+    // The circle with corners 10 and 20 swapped: their edges cross the ones between.
+    let mut corners: Vec<String> = circle(100_000)
+        .trim_matches(['[', ']'])
+        .split("), ")
+        .map(|c| c.trim_end_matches(')').to_string() + ")")
+        .collect();
+    corners.swap(10, 20);
+    let source = program([format!("part P = prism([{}], h: 10)", corners.join(", "))]);
+    let run = hostile("crossing_prism_100000", &source, &["check"]);
+    run.assert_error("asmc::E0122");
+    assert!(run.stderr.contains("crosses itself"));
+}

@@ -302,35 +302,21 @@ fn check_polygon(
         return None;
     }
     let n = points.len();
-    for i in 0..n {
-        for j in i + 1..n {
-            if points[i] == points[j] {
-                errors.push(SemaError::BadPolygon {
-                    problem: "repeats a corner".into(),
-                    span: written[j].span,
-                    help: help.into(),
-                });
-                return None;
-            }
-        }
+    if let Some(j) = repeated_corner(&points) {
+        errors.push(SemaError::BadPolygon {
+            problem: "repeats a corner".into(),
+            span: written[j].span,
+            help: help.into(),
+        });
+        return None;
     }
-    for i in 0..n {
-        for j in i + 1..n {
-            // Adjacent edges share a corner; that is not a crossing.
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            let (a, b) = (points[i], points[(i + 1) % n]);
-            let (c, d) = (points[j], points[(j + 1) % n]);
-            if segments_meet(a, b, c, d) {
-                errors.push(SemaError::BadPolygon {
-                    problem: "crosses itself".into(),
-                    span: written[j].span,
-                    help: help.into(),
-                });
-                return None;
-            }
-        }
+    if let Some(j) = crossing_edge(&points) {
+        errors.push(SemaError::BadPolygon {
+            problem: "crosses itself".into(),
+            span: written[j].span,
+            help: help.into(),
+        });
+        return None;
     }
     let area2: f64 = (0..n)
         .map(|i| {
@@ -352,54 +338,112 @@ fn check_polygon(
     Some(points)
 }
 
-fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+/// The second corner of the first repeated pair `(i, j)`, `i < j`, in the
+/// order of `i` then `j`: by sorting, O(n log n).
+fn repeated_corner(points: &[[f64; 2]]) -> Option<usize> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    let key = |i: usize| (points[i][0], points[i][1]);
+    order.sort_by(|&a, &b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.total_cmp(&kb.0)
+            .then(ka.1.total_cmp(&kb.1))
+            .then(a.cmp(&b))
+    });
+    // Equal points are adjacent, by index within a run: the run's first two.
+    order
+        .chunk_by(|&a, &b| points[a] == points[b])
+        .filter(|run| run.len() > 1)
+        .map(|run| (run[0], run[1]))
+        .min()
+        .map(|(_, j)| j)
 }
 
-/// Whether segments ab and cd share a point (touching counts).
-fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
-    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
-    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-    {
-        return true;
+/// One edge of a polygon, by the index of its first corner.
+#[derive(Clone)]
+struct Edge {
+    index: usize,
+    line: geo::Line<f64>,
+}
+
+impl geo::algorithm::sweep::Cross for Edge {
+    type Scalar = f64;
+
+    fn line(&self) -> geo::Line<f64> {
+        self.line
     }
-    let on = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        r[0] >= p[0].min(q[0])
-            && r[0] <= p[0].max(q[0])
-            && r[1] >= p[1].min(q[1])
-            && r[1] <= p[1].max(q[1])
-    };
-    (d1 == 0.0 && on(c, d, a))
-        || (d2 == 0.0 && on(c, d, b))
-        || (d3 == 0.0 && on(a, b, c))
-        || (d4 == 0.0 && on(a, b, d))
+}
+
+/// The later of two edges that are not neighbours and share a point (touching
+/// counts), if any: a sweep over the edges (`geo`'s Bentley–Ottmann variant),
+/// O((n + m) log n) where m is the number of edge pairs overlapping along x.
+fn crossing_edge(points: &[[f64; 2]]) -> Option<usize> {
+    let n = points.len();
+    let edges = (0..n).map(|i| {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        Edge {
+            index: i,
+            line: geo::Line::new(
+                geo::Coord { x: a[0], y: a[1] },
+                geo::Coord { x: b[0], y: b[1] },
+            ),
+        }
+    });
+    geo::algorithm::sweep::Intersections::from_iter(edges)
+        .map(|(e, f, _)| (e.index.min(f.index), e.index.max(f.index)))
+        // Adjacent edges share a corner; that is not a crossing.
+        .find(|&(i, j)| j != i + 1 && !(i == 0 && j == n - 1))
+        .map(|(_, j)| j)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn square() -> Vec<[f64; 2]> {
+        vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
+    }
+
     #[test]
-    fn segments() {
-        assert!(segments_meet(
-            [0.0, 0.0],
-            [2.0, 2.0],
-            [0.0, 2.0],
-            [2.0, 0.0]
-        ));
-        assert!(!segments_meet(
-            [0.0, 0.0],
-            [1.0, 0.0],
-            [0.0, 1.0],
-            [1.0, 1.0]
-        ));
-        assert!(segments_meet(
+    fn a_bow_tie_crosses_at_its_third_edge() {
+        // Edges 0 (0,0)-(2,2) and 2 (2,0)-(0,2) cross; edges 1 and 3 are vertical.
+        let bow = vec![[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0]];
+        assert_eq!(crossing_edge(&bow), Some(2));
+        assert_eq!(crossing_edge(&square()), None);
+    }
+
+    #[test]
+    fn a_corner_on_another_edge_counts_as_crossing() {
+        // The fifth corner (1, 0) touches the first edge (0,0)-(2,0).
+        let touching = vec![
             [0.0, 0.0],
             [2.0, 0.0],
+            [2.0, 2.0],
+            [1.5, 1.0],
             [1.0, 0.0],
-            [1.0, 1.0]
-        ));
+            [0.0, 2.0],
+        ];
+        assert!(crossing_edge(&touching).is_some());
+    }
+
+    #[test]
+    fn the_first_repeated_pair_is_reported_at_its_second_corner() {
+        let mut points = square();
+        points.extend([[2.0, 2.0], [0.0, 0.0]]);
+        // (0, 5) comes before (2, 4): corner 0 repeats first.
+        assert_eq!(repeated_corner(&points), Some(5));
+        assert_eq!(repeated_corner(&square()), None);
+    }
+
+    #[test]
+    fn a_hundred_thousand_corners_on_a_circle_are_simple() {
+        let n = 100_000;
+        let circle: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        assert_eq!(repeated_corner(&circle), None);
+        assert_eq!(crossing_edge(&circle), None);
     }
 }
