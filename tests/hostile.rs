@@ -397,3 +397,32 @@ fn a_self_crossing_prism_of_a_hundred_thousand_corners_is_e0122() {
     run.assert_error("asmc::E0122");
     assert!(run.stderr.contains("crosses itself"));
 }
+
+#[test]
+fn thirty_thousand_misspelt_names_among_thirty_thousand_solids_are_all_reported() {
+    // Before: over 120 s, every misspelt name compared with every solid.
+    let n = 30_000;
+    let mut lines: Vec<String> = (0..n)
+        .map(|i| format!("solid Solid{i} = box(1, 1, 1)"))
+        .collect();
+    lines.extend((0..n).map(|i| format!("part P{i} = Solidx{i}")));
+    let run = hostile("misspelt_names", &program(lines), &["check"]);
+    // Only the first hundred diagnostics are drawn: the unused solids' warnings (W0170).
+    run.assert_error("asmc::W0170");
+    assert!(
+        run.stderr.contains("30000 errors, 30000 warnings"),
+        "{}",
+        run.excerpt()
+    );
+}
+
+#[test]
+fn a_misspelt_name_of_300_000_characters_is_e0101() {
+    // Before: about 9·10¹⁰ edit-distance cells (30 000 characters took 3.4 s).
+    let name = "Q".repeat(300_000);
+    let source = program([
+        format!("solid {name} = box(1, 1, 1)"),
+        format!("part P = {}R", &name[1..]),
+    ]);
+    hostile("long_misspelt_name", &source, &["check"]).assert_error("asmc::E0101");
+}

@@ -20,6 +20,8 @@ pub(crate) struct AsmParser;
 
 /// Parse a whole file. Returns every syntax diagnostic found.
 pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
+    // A new file: a new budget for "did you mean".
+    crate::suggest::reset_budget();
     if let Some(err) = limits::check_nesting(source) {
         return Err(vec![err]);
     }
