@@ -79,26 +79,25 @@ impl Default for Style {
 /// At most this many diagnostics are drawn; the rest are counted.
 pub const RENDER_LIMIT: usize = 100;
 
-/// Lines longer than this are not drawn as snippets (the caret would be lost
-/// anyway): the diagnostic gives its line and column instead.
+/// A diagnostic whose snippet would show a line longer than this (in
+/// characters) is drawn without one (the caret would be lost anyway): it gives
+/// its line and column instead. Other diagnostics of the same file keep theirs.
 const SNIPPET_LINE_LIMIT: usize = 2_000;
 
 /// Render diagnostics against their source, one after another.
 pub fn render(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -> String {
-    let long_lines = file.text.lines().any(|l| l.len() > SNIPPET_LINE_LIMIT);
-    let mut out = if long_lines {
-        diagnostics
-            .iter()
-            .take(RENDER_LIMIT)
-            .map(|d| plain(file, d.as_ref()))
-            .collect()
-    } else {
-        graphical(
-            file,
-            &diagnostics[..diagnostics.len().min(RENDER_LIMIT)],
-            style,
-        )
-    };
+    let lines = Lines::new(&file.text);
+    let mut out: String = diagnostics
+        .iter()
+        .take(RENDER_LIMIT)
+        .map(|d| {
+            if lines.snippet_fits(d.as_ref()) {
+                graphical(file, std::slice::from_ref(d), style)
+            } else {
+                plain(file, d.as_ref())
+            }
+        })
+        .collect();
     if diagnostics.len() > RENDER_LIMIT {
         out.push_str(&format!(
             "… and {} more\n",
@@ -106,6 +105,49 @@ pub fn render(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) 
         ));
     }
     out
+}
+
+/// The lines of a source, to tell which a snippet would show.
+struct Lines<'s> {
+    text: &'s str,
+    /// The byte offset where each line starts.
+    starts: Vec<usize>,
+}
+
+impl<'s> Lines<'s> {
+    fn new(text: &'s str) -> Lines<'s> {
+        let starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        Lines { text, starts }
+    }
+
+    /// The index of the line holding byte `offset`.
+    fn line_of(&self, offset: usize) -> usize {
+        self.starts
+            .partition_point(|&s| s <= offset)
+            .saturating_sub(1)
+    }
+
+    /// The characters of line `i`, without its line break.
+    fn chars(&self, i: usize) -> usize {
+        let start = self.starts[i];
+        let end = self.starts.get(i + 1).map_or(self.text.len(), |&e| e - 1);
+        self.text
+            .get(start..end)
+            .map_or(0, |l| l.trim_end_matches('\r').chars().count())
+    }
+
+    /// Whether every line the snippet shows — each label's lines and one line
+    /// of context either side — is at most [`SNIPPET_LINE_LIMIT`] characters.
+    fn snippet_fits(&self, d: &dyn Diagnostic) -> bool {
+        let last = self.starts.len() - 1;
+        d.labels().into_iter().flatten().all(|l| {
+            let first = self.line_of(l.offset()).saturating_sub(1);
+            let end = self.line_of(l.offset() + l.len().saturating_sub(1));
+            (first..=(end + 1).min(last)).all(|i| self.chars(i) <= SNIPPET_LINE_LIMIT)
+        })
+    }
 }
 
 /// One diagnostic without a snippet: code, message, place, labels, help.

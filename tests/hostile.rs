@@ -222,7 +222,7 @@ fn three_hundred_thousand_nested_parentheses_are_e0020() {
     )]);
     let run = hostile("nested_parentheses", &source, &["check"]);
     run.assert_error("asmc::E0020");
-    assert!(run.stderr.contains("nested more than 256 deep"));
+    assert!(run.stderr.contains("nested more than 32768 deep"));
     // The printer reads the same file first: the same bound, the same code.
     hostile("nested_parentheses_fmt", &source, &["fmt"]).assert_error("asmc::E0020");
 }
@@ -247,7 +247,7 @@ fn a_chain_of_a_hundred_thousand_intersections_is_e0021() {
     )]);
     let run = hostile("intersection_chain", &source, &["check"]);
     run.assert_error("asmc::E0021");
-    assert!(run.stderr.contains("more than 1024 operations deep"));
+    assert!(run.stderr.contains("more than 32768 operations deep"));
 }
 
 #[test]
@@ -275,18 +275,18 @@ fn solids_doubled_24_and_60_times_are_e0167() {
     for lines in [24, 60] {
         let run = hostile(&format!("doubling_{lines}"), &doubling(lines), &["check"]);
         run.assert_error("asmc::E0167");
-        // S13 is the first beyond the limit: 2¹⁴ − 1 nodes.
+        // S16 is the first beyond the limit: 2¹⁷ − 1 nodes.
         assert!(
             run.stderr
-                .contains("expands to 16383 nodes, more than the 10000 allowed")
+                .contains("expands to 131071 nodes, more than the 100000 allowed")
         );
     }
 }
 
 #[test]
-fn solids_doubled_12_times_check_clean() {
-    // 2¹³ − 1 = 8 191 nodes, within the limit.
-    hostile("doubling_12", &doubling(12), &["check"]).assert_clean();
+fn solids_doubled_15_times_check_clean() {
+    // 2¹⁶ − 1 = 65 535 nodes, within the limit.
+    hostile("doubling_15", &doubling(15), &["check"]).assert_clean();
 }
 
 /// A whole program: the `parts` (name, CSG), each placed on the table at the given position,
@@ -425,4 +425,54 @@ fn a_misspelt_name_of_300_000_characters_is_e0101() {
         format!("part P = {}R", &name[1..]),
     ]);
     hostile("long_misspelt_name", &source, &["check"]).assert_error("asmc::E0101");
+}
+
+#[test]
+fn a_chain_of_33_000_named_solids_is_e0168() {
+    // `solid S{i} = S{i-1}`: no node is added, but resolving S33000 recurses through every name.
+    let mut lines = vec!["solid S0 = box(1, 1, 1)".to_string()];
+    lines.extend((1..=33_000).map(|i| format!("solid S{i} = S{}", i - 1)));
+    lines.push("part P = S33000".into());
+    // The solids below the cut are never used (W0170, drawn first): read the JSON, which has all.
+    let run = hostile(
+        "named_chain",
+        &program(lines),
+        &["check", "--format", "json"],
+    );
+    run.assert_bounded();
+    assert_eq!(run.status.code(), Some(1), "{}", run.excerpt());
+    assert_eq!(run.stdout.matches("\"asmc::E0168\"").count(), 1);
+    assert!(
+        run.stdout
+            .contains("the solid `S33000` is defined through more than 32768 other solids")
+    );
+}
+
+// ───────────────────────────── long lines ─────────────────────────────
+
+#[test]
+fn a_megabyte_line_elsewhere_leaves_a_short_lines_snippet() {
+    // Before: one line over 2 000 characters anywhere turned every snippet off.
+    let source = program([
+        // 1 MB keeps the case short; 10 MB behaves the same.
+        format!("// {}", "x".repeat(1_000_000)),
+        String::new(),
+        "part P = box(1, 1, 1) + Pinn".to_string(),
+        String::new(),
+        format!("part Q = box(1, 1, 1) {}+ Qinn", " ".repeat(3_000)),
+    ]);
+    let run = hostile("long_line_elsewhere", &source, &["check"]);
+    run.assert_error("asmc::E0101");
+    // The short line's error is drawn with its snippet; the long line's as `at FILE:LINE:COLUMN`.
+    assert!(
+        run.stderr.contains(" 4 │ part P = box(1, 1, 1) + Pinn"),
+        "{}",
+        run.excerpt()
+    );
+    assert!(
+        run.stderr
+            .contains("long_line_elsewhere.asm:6:3025: not defined"),
+        "{}",
+        run.excerpt()
+    );
 }

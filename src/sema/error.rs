@@ -56,6 +56,20 @@ pub enum SemaError {
         span: Span,
     },
 
+    #[error("the solid `{name}` is defined through more than {limit} other solids")]
+    #[diagnostic(
+        code(asmc::E0168),
+        help(
+            "each named solid here is defined by the next one; write the shape with fewer names in between"
+        )
+    )]
+    SolidChainTooLong {
+        name: String,
+        limit: usize,
+        #[label("the chain of definitions from here is too long")]
+        span: Span,
+    },
+
     #[error("the solid `{name}` is defined in terms of itself")]
     #[diagnostic(
         code(asmc::E0104),

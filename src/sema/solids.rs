@@ -12,10 +12,13 @@ use std::sync::Arc;
 
 /// The most nodes (primitives, Booleans, placements) a solid may have with its
 /// named solids expanded, each use counted: the size of the tree the geometry
-/// would build were nothing shared. A part of a few thousand primitives is
-/// already more than its 2D Booleans can build in seconds (E0207); doubling a
-/// named solid 24 times reaches 2²⁴.
-pub const MAX_EXPANDED_NODES: u64 = 10_000;
+/// would build were nothing shared. A board cut by 5 000 placed holes has
+/// 15 001 nodes and must pass; doubling a named solid 24 times reaches 2²⁴.
+pub const MAX_EXPANDED_NODES: u64 = 100_000;
+
+/// The longest chain of named solids being resolved at once (`S2 = S1`,
+/// `S1 = S0`, …), which the resolution recurses through.
+pub const MAX_NAME_DEPTH: usize = 32_768;
 
 /// Resolves CSG expressions against the file's named solids.
 pub struct Solids<'a> {
@@ -121,8 +124,10 @@ impl<'a> Solids<'a> {
                 let inner = self.resolve_in(solid, stack, errors);
                 let transformed = match &transform.kind {
                     TransformKind::Translate(p) => {
-                        let offset = p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors));
+                        // An inner solid with errors stops here, before the offset's
+                        // units are checked (as the angle's are, below, for a turn).
                         let inner = inner?;
+                        let offset = p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors));
                         let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
                         let solid = Solid::Translate {
                             solid: inner.solid,
@@ -213,6 +218,14 @@ impl<'a> Solids<'a> {
             Some(State::Done(solid)) => return solid.clone(),
             Some(State::InProgress) => return None,
             None => {}
+        }
+        if stack.len() >= MAX_NAME_DEPTH {
+            errors.push(SemaError::SolidChainTooLong {
+                name: stack[0].to_string(),
+                limit: MAX_NAME_DEPTH,
+                span,
+            });
+            return None;
         }
         self.state.insert(&decl.name.name, State::InProgress);
         stack.push(name);

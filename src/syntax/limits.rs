@@ -11,12 +11,16 @@ use super::error::SyntaxError;
 use super::span::Span;
 
 /// The most brackets (`(`, `[`, `{`) open at once. A program nests three or
-/// four; pest needs a few kilobytes of stack per level.
-pub const MAX_NESTING: usize = 256;
+/// four, and 20 000 must work (`tests/cli.rs`); the phases run on a 512 MB
+/// stack, and each level costs the parser and the phases after it under 3 KB
+/// (300 000 levels overflowed it), so 32 768 levels use under 100 MB.
+pub const MAX_NESTING: usize = 32_768;
 
 /// The deepest CSG tree an expression may build: Booleans and placements
-/// along its longest branch (a chain `a - b - c` is as deep as it is long).
-pub const MAX_CSG_DEPTH: usize = 1024;
+/// along its longest branch (a chain `a - b - c` is as deep as it is long; a
+/// board cut by 5 000 holes, which must work, is 5 001 deep). Each level costs
+/// every phase that walks the tree well under 3 KB of the 512 MB stack.
+pub const MAX_CSG_DEPTH: usize = 32_768;
 
 /// E0020 at the first bracket that opens beyond [`MAX_NESTING`], if any.
 ///
@@ -83,7 +87,7 @@ mod tests {
     #[test]
     fn nesting_up_to_the_limit_passes_and_one_more_fails() {
         assert_eq!(check_nesting(&nested(MAX_NESTING - 1)), None);
-        // With `box(`, 256 parentheses around it open 257 levels, the last in `box(`.
+        // With `box(`, 32 768 parentheses around it open one level more, in `box(`.
         let err = check_nesting(&nested(MAX_NESTING)).expect("257 levels");
         let at = "part P = ".len() + MAX_NESTING + "box".len();
         assert_eq!(
