@@ -476,3 +476,28 @@ fn a_megabyte_line_elsewhere_leaves_a_short_lines_snippet() {
         run.excerpt()
     );
 }
+
+// ───────────────────────────── geometry ─────────────────────────────
+
+#[test]
+fn a_plate_less_5_000_holes_one_after_the_other_is_e0207() {
+    // Before: 2 000 such holes took 7 s, growing as the square (5 000: minutes).
+    let n = 5_000;
+    let holes: String = (0..n)
+        .map(|i| {
+            format!(
+                " - box(1, 1, 10) @ translate({}, {}, 0)",
+                2 * (i % 71) + 1,
+                2 * (i / 71) + 1
+            )
+        })
+        .collect();
+    let part = (
+        "P".to_string(),
+        format!("box(143, 143, 10){holes}"),
+        [200.0, 0.0, 0.0],
+    );
+    let run = hostile("holes_5000", &placed(&[part]), &["check"]);
+    run.assert_error("asmc::E0207");
+    assert!(run.stderr.contains("5001 primitives"), "{}", run.excerpt());
+}

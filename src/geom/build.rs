@@ -33,61 +33,107 @@ pub struct Unsupported {
     pub angle: f64,
 }
 
+/// Why a solid has no stack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BuildError {
+    Unsupported(Unsupported),
+    /// Its 2D Booleans would pass over more than [`MAX_BOOLEAN_VERTICES`] corners.
+    TooCostly,
+}
+
+impl From<Unsupported> for BuildError {
+    fn from(u: Unsupported) -> BuildError {
+        BuildError::Unsupported(u)
+    }
+}
+
+/// The corners all the 2D Booleans of one solid may pass over, the corners of
+/// both operands of each counted: about 3 s of 2D Booleans here. A plate less
+/// 1 000 square holes, one after the other, passes over 2·10⁶ (1.5 s); 2 000
+/// holes over 8·10⁶ (7 s): the work of a chain grows as its square.
+pub const MAX_BOOLEAN_VERTICES: u64 = 3_000_000;
+
 /// The stack of a solid in its own frame.
 ///
 /// An operand shared by several nodes (a named solid used twice) is built
 /// once: `S2 = S1 & S1` builds `S1` once, however deep the sharing goes.
-pub fn stack(solid: &Solid) -> Result<Stack, Unsupported> {
-    stack_shared(solid, &mut HashMap::new())
+pub fn stack(solid: &Solid) -> Result<Stack, BuildError> {
+    let mut builder = Builder {
+        built: HashMap::new(),
+        work: 0,
+    };
+    builder.stack(solid)
 }
 
-/// Stacks already built, by the address of their shared operand.
-type Built = HashMap<*const Solid, Result<Stack, Unsupported>>;
-
-fn operand(solid: &Arc<Solid>, built: &mut Built) -> Result<Stack, Unsupported> {
-    // Only an operand used more than once is worth keeping.
-    if Arc::strong_count(solid) == 1 {
-        return stack_shared(solid, built);
-    }
-    let key = Arc::as_ptr(solid);
-    if let Some(done) = built.get(&key) {
-        return done.clone();
-    }
-    let done = stack_shared(solid, built);
-    built.insert(key, done.clone());
-    done
+struct Builder {
+    /// Stacks already built, by the address of their shared operand.
+    built: HashMap<*const Solid, Result<Stack, BuildError>>,
+    /// Corners the 2D Booleans have passed over so far.
+    work: u64,
 }
 
-fn stack_shared(solid: &Solid, built: &mut Built) -> Result<Stack, Unsupported> {
-    Ok(match solid {
-        Solid::Box { size } => Stack::prism(Region::rectangle(size[0], size[1]), 0.0, size[2]),
-        Solid::Cylinder { radius, height } => Stack::prism(
-            Region::disc(*radius, circle_segments(*radius)),
-            0.0,
-            *height,
-        ),
-        Solid::Prism { polygon, height } => Stack::prism(Region::polygon(polygon), 0.0, *height),
-        Solid::Boolean { op, lhs, rhs } => {
-            let lhs = operand(lhs, built)?;
-            lhs.boolean(&operand(rhs, built)?, *op)
+impl Builder {
+    fn operand(&mut self, solid: &Arc<Solid>) -> Result<Stack, BuildError> {
+        // Only an operand used more than once is worth keeping.
+        if Arc::strong_count(solid) == 1 {
+            return self.stack(solid);
         }
-        Solid::Translate { solid, offset } => operand(solid, built)?.translated(*offset),
-        Solid::Rotate { solid, axis, angle } => {
-            let inner = operand(solid, built)?;
-            let angle = if axis.negative { -angle } else { *angle };
-            let turns = angle.rem_euclid(TAU);
-            let is = |target: f64| {
-                (turns - target).abs() < 1e-12 || (turns - target - TAU).abs() < 1e-12
-            };
-            match axis.dim {
-                Dim::Z => inner.rotated_z(angle),
-                _ if is(0.0) => inner,
-                Dim::X if is(PI) => inner.flipped_about_x(),
-                Dim::Y if is(PI) => inner.flipped_about_y(),
-                dim => return Err(Unsupported { dim, angle }),
+        let key = Arc::as_ptr(solid);
+        if let Some(done) = self.built.get(&key) {
+            return done.clone();
+        }
+        let done = self.stack(solid);
+        self.built.insert(key, done.clone());
+        done
+    }
+
+    fn stack(&mut self, solid: &Solid) -> Result<Stack, BuildError> {
+        Ok(match solid {
+            Solid::Box { size } => Stack::prism(Region::rectangle(size[0], size[1]), 0.0, size[2]),
+            Solid::Cylinder { radius, height } => Stack::prism(
+                Region::disc(*radius, circle_segments(*radius)),
+                0.0,
+                *height,
+            ),
+            Solid::Prism { polygon, height } => {
+                Stack::prism(Region::polygon(polygon), 0.0, *height)
             }
-        }
-    })
+            Solid::Boolean { op, lhs, rhs } => {
+                let lhs = self.operand(lhs)?;
+                let rhs = self.operand(rhs)?;
+                self.work += (lhs.vertex_count() + rhs.vertex_count()) as u64;
+                if self.work > MAX_BOOLEAN_VERTICES {
+                    return Err(BuildError::TooCostly);
+                }
+                lhs.boolean(&rhs, *op)
+            }
+            Solid::Translate { solid, offset } => self.operand(solid)?.translated(*offset),
+            Solid::Rotate { solid, axis, angle } => {
+                let inner = self.operand(solid)?;
+                let angle = if axis.negative { -angle } else { *angle };
+                let turns = angle.rem_euclid(TAU);
+                let is = |target: f64| {
+                    (turns - target).abs() < 1e-12 || (turns - target - TAU).abs() < 1e-12
+                };
+                match axis.dim {
+                    Dim::Z => inner.rotated_z(angle),
+                    _ if is(0.0) => inner,
+                    Dim::X if is(PI) => inner.flipped_about_x(),
+                    Dim::Y if is(PI) => inner.flipped_about_y(),
+                    dim => return Err(Unsupported { dim, angle }.into()),
+                }
+            }
+        })
+    }
+}
+
+/// The primitives of a solid, each use of a shared operand counted.
+pub fn primitives(solid: &Solid) -> u64 {
+    match solid {
+        Solid::Box { .. } | Solid::Cylinder { .. } | Solid::Prism { .. } => 1,
+        Solid::Boolean { lhs, rhs, .. } => primitives(lhs) + primitives(rhs),
+        Solid::Translate { solid, .. } | Solid::Rotate { solid, .. } => primitives(solid),
+    }
 }
 
 /// The stack of a solid placed at a pose: turned by the yaw about its own

@@ -79,4 +79,21 @@ pub enum GeomError {
         #[label("no volume")]
         span: Span,
     },
+
+    #[error(
+        "the solid of `{part}` is too costly to build: its 2D Booleans pass over {limit} vertices"
+    )]
+    #[diagnostic(
+        code(asmc::E0207),
+        help(
+            "each Boolean passes over the corners of both operands: a long chain of holes passes over the ones before it again and again; this part has {primitives} primitives; simplify it, or combine the holes first (`box(…) - (h1 + h2 + …)`)"
+        )
+    )]
+    TooCostly {
+        part: String,
+        primitives: u64,
+        limit: u64,
+        #[label("{primitives} primitives")]
+        span: Span,
+    },
 }

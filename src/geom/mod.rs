@@ -46,7 +46,16 @@ impl Scene {
                 Stack::default()
             }
             Ok(stack) => stack,
-            Err(u) => {
+            Err(build::BuildError::TooCostly) => {
+                errors.push(GeomError::TooCostly {
+                    part: name.to_string(),
+                    primitives: build::primitives(s),
+                    limit: build::MAX_BOOLEAN_VERTICES,
+                    span,
+                });
+                Stack::default()
+            }
+            Err(build::BuildError::Unsupported(u)) => {
                 errors.push(GeomError::UnsupportedRotation {
                     part: name.to_string(),
                     angle: format!(

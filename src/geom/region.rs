@@ -92,6 +92,15 @@ impl Region {
         Region::polygon(&points)
     }
 
+    /// The corners of every ring, holes included.
+    pub fn vertex_count(&self) -> usize {
+        self.0
+            .0
+            .iter()
+            .map(|p| p.exterior().0.len() + p.interiors().iter().map(|r| r.0.len()).sum::<usize>())
+            .sum()
+    }
+
     pub fn is_empty(&self) -> bool {
         self.area() <= AREA_TOLERANCE
     }

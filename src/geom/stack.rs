@@ -56,6 +56,11 @@ impl Stack {
         self.slabs.is_empty()
     }
 
+    /// The corners of every slab's region.
+    pub fn vertex_count(&self) -> usize {
+        self.slabs.iter().map(|s| s.region.vertex_count()).sum()
+    }
+
     /// The slab containing height `z` strictly inside, if any.
     fn slab_at(&self, z: f64) -> Option<usize> {
         let i = self.slabs.partition_point(|s| s.z1 <= z);
