@@ -501,3 +501,19 @@ fn a_plate_less_5_000_holes_one_after_the_other_is_e0207() {
     run.assert_error("asmc::E0207");
     assert!(run.stderr.contains("5001 primitives"), "{}", run.excerpt());
 }
+
+#[test]
+fn a_column_of_5_000_boxes_checks_clean() {
+    // Each box is near all those under it in plan. Before: every pair's faces and volumes were
+    // compared (4 000 boxes: 7.1 s; 10 000 about 35 s); now only neighbours in height.
+    let parts: Vec<(String, String, [f64; 3])> = (0..5_000)
+        .map(|i| {
+            (
+                format!("P{i}"),
+                "box(10, 10, 1)".to_string(),
+                [200.0, 0.0, i as f64],
+            )
+        })
+        .collect();
+    hostile("column_5000", &placed(&parts), &["check"]).assert_clean();
+}

@@ -175,32 +175,55 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         };
         // What is already there, in plan: the table and the parts placed before.
         let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
-        let mut below: Vec<(Support, &Stack, String)> = Vec::new();
+        let mut below: Vec<(Support, &Stack, &str)> = Vec::new();
         if near(&table_bounds) {
-            below.push((Support::Table, &scene.table, model.table.name.clone()));
+            below.push((Support::Table, &scene.table, &model.table.name));
         }
         for j in 0..i {
             if near(&scene.bounds[j]) {
                 below.push((
                     Support::Part(PartId(j)),
                     &scene.parts[j],
-                    model.parts[j].name.clone(),
+                    &model.parts[j].name,
                 ));
             }
         }
-        for (_, other, other_name) in &below {
+        // Solids whose heights are apart (by more than the tolerance) share no
+        // volume and no face: the exact tests are skipped for them, as a column
+        // of parts, each near all those under it in plan, would test every pair.
+        // (A floating part is still measured against all of `below`.)
+        let z_meets = |b: Option<Aabb>| {
+            b.is_some_and(|o| {
+                o.min[2] <= bounds.max[2] + stack::Z_TOLERANCE
+                    && bounds.min[2] <= o.max[2] + stack::Z_TOLERANCE
+            })
+        };
+        let touches_in_z: Vec<bool> = below
+            .iter()
+            .map(|(s, _, _)| match s {
+                Support::Table => z_meets(table_bounds),
+                Support::Part(p) => z_meets(scene.bounds[p.0]),
+            })
+            .collect();
+        let near_in_z = || {
+            below
+                .iter()
+                .zip(&touches_in_z)
+                .filter(|(_, z)| **z)
+                .map(|(b, _)| b)
+        };
+        for (_, other, other_name) in near_in_z() {
             let volume = query::overlap_volume(part, other);
             if volume > query::VOLUME_TOLERANCE {
                 errors.push(GeomError::Interpenetrating {
                     part: name.clone(),
-                    other: other_name.clone(),
+                    other: other_name.to_string(),
                     volume: format!("{} mm³", mm3(volume)),
                     span,
                 });
             }
         }
-        let touching: Vec<(Support, f64)> = below
-            .iter()
+        let touching: Vec<(Support, f64)> = near_in_z()
             .map(|(s, other, _)| (*s, query::contact_area(part, other)))
             .filter(|(_, area)| *area > region::AREA_TOLERANCE)
             .collect();
