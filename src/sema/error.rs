@@ -42,6 +42,34 @@ pub enum SemaError {
         help: String,
     },
 
+    #[error("the solid expands to {nodes} nodes, more than the {limit} allowed")]
+    #[diagnostic(
+        code(asmc::E0167),
+        help(
+            "each use of a named solid counts its whole tree: `S2 = S1 & S1` is twice the size of `S1`; a part of thousands of primitives is too large to check — simplify the shape"
+        )
+    )]
+    SolidTooLarge {
+        nodes: u64,
+        limit: u64,
+        #[label("{nodes} primitives, Booleans and placements with the named solids expanded")]
+        span: Span,
+    },
+
+    #[error("the solid `{name}` is defined through more than {limit} other solids")]
+    #[diagnostic(
+        code(asmc::E0168),
+        help(
+            "each named solid here is defined by the next one; write the shape with fewer names in between"
+        )
+    )]
+    SolidChainTooLong {
+        name: String,
+        limit: usize,
+        #[label("the chain of definitions from here is too long")]
+        span: Span,
+    },
+
     #[error("the solid `{name}` is defined in terms of itself")]
     #[diagnostic(
         code(asmc::E0104),

@@ -8,6 +8,17 @@ use crate::syntax::Span;
 use crate::syntax::ast::{Csg, CsgKind, Point2, PrimitiveKind, Quantity, SolidDecl, TransformKind};
 use crate::syntax::printer;
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+
+/// The most nodes (primitives, Booleans, placements) a solid may have with its
+/// named solids expanded, each use counted: the size of the tree the geometry
+/// would build were nothing shared. A board cut by 5 000 placed holes has
+/// 15 001 nodes and must pass; doubling a named solid 24 times reaches 2²⁴.
+pub const MAX_EXPANDED_NODES: u64 = 100_000;
+
+/// The longest chain of named solids being resolved at once (`S2 = S1`,
+/// `S1 = S0`, …), which the resolution recurses through.
+pub const MAX_NAME_DEPTH: usize = 32_768;
 
 /// Resolves CSG expressions against the file's named solids.
 pub struct Solids<'a> {
@@ -25,7 +36,24 @@ pub struct Solids<'a> {
 #[derive(Clone)]
 enum State {
     InProgress,
-    Done(Option<Solid>),
+    Done(Option<Resolved>),
+}
+
+/// A resolved expression: its tree, shared, and its expanded size.
+#[derive(Clone)]
+struct Resolved {
+    solid: Arc<Solid>,
+    /// Nodes with named solids expanded, at most [`MAX_EXPANDED_NODES`].
+    nodes: u64,
+}
+
+impl Resolved {
+    fn new(solid: Solid, nodes: u64) -> Resolved {
+        Resolved {
+            solid: Arc::new(solid),
+            nodes,
+        }
+    }
 }
 
 impl<'a> Solids<'a> {
@@ -64,7 +92,9 @@ impl<'a> Solids<'a> {
 
     /// Resolve an expression; `None` when it has errors (already reported).
     pub fn resolve(&mut self, csg: &'a Csg, errors: &mut Vec<SemaError>) -> Option<Solid> {
-        self.resolve_in(csg, &mut Vec::new(), errors)
+        let resolved = self.resolve_in(csg, &mut Vec::new(), errors)?;
+        // The root alone is copied; its operands stay shared.
+        Some(Arc::unwrap_or_clone(resolved.solid))
     }
 
     fn resolve_in(
@@ -72,38 +102,71 @@ impl<'a> Solids<'a> {
         csg: &'a Csg,
         stack: &mut Vec<&'a str>,
         errors: &mut Vec<SemaError>,
-    ) -> Option<Solid> {
+    ) -> Option<Resolved> {
         match &csg.kind {
-            CsgKind::Primitive(p) => self.primitive(&p.kind, errors),
+            CsgKind::Primitive(p) => self
+                .primitive(&p.kind, errors)
+                .map(|solid| Resolved::new(solid, 1)),
             CsgKind::Ref(name) => self.reference(&name.name, name.span, stack, errors),
             CsgKind::Boolean { op, lhs, rhs } => {
                 let lhs = self.resolve_in(lhs, stack, errors);
                 let rhs = self.resolve_in(rhs, stack, errors);
-                Some(Solid::Boolean {
+                let (lhs, rhs) = (lhs?, rhs?);
+                let nodes = self.bounded(1 + lhs.nodes + rhs.nodes, csg.span, errors)?;
+                let solid = Solid::Boolean {
                     op: *op,
-                    lhs: Box::new(lhs?),
-                    rhs: Box::new(rhs?),
-                })
+                    lhs: lhs.solid,
+                    rhs: rhs.solid,
+                };
+                Some(Resolved::new(solid, nodes))
             }
             CsgKind::Transformed { solid, transform } => {
-                let solid = self.resolve_in(solid, stack, errors);
+                let inner = self.resolve_in(solid, stack, errors);
                 let transformed = match &transform.kind {
-                    TransformKind::Translate(p) => Solid::Translate {
-                        solid: Box::new(solid?),
-                        offset: p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors)),
-                    },
-                    TransformKind::Rotate { axis, angle } => Solid::Rotate {
-                        angle: self.units.si(angle, Kind::ANGLE, errors),
-                        solid: Box::new(solid?),
-                        axis: Axis {
-                            dim: axis.dim,
-                            negative: axis.negative,
-                        },
-                    },
+                    TransformKind::Translate(p) => {
+                        // An inner solid with errors stops here, before the offset's
+                        // units are checked (as the angle's are, below, for a turn).
+                        let inner = inner?;
+                        let offset = p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors));
+                        let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
+                        let solid = Solid::Translate {
+                            solid: inner.solid,
+                            offset,
+                        };
+                        Resolved::new(solid, nodes)
+                    }
+                    TransformKind::Rotate { axis, angle } => {
+                        let angle = self.units.si(angle, Kind::ANGLE, errors);
+                        let inner = inner?;
+                        let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
+                        let solid = Solid::Rotate {
+                            angle,
+                            solid: inner.solid,
+                            axis: Axis {
+                                dim: axis.dim,
+                                negative: axis.negative,
+                            },
+                        };
+                        Resolved::new(solid, nodes)
+                    }
                 };
                 Some(transformed)
             }
         }
+    }
+
+    /// `nodes` if within [`MAX_EXPANDED_NODES`]; else E0167 on the expression
+    /// that first goes beyond it (inner ones were within: one error).
+    fn bounded(&self, nodes: u64, span: Span, errors: &mut Vec<SemaError>) -> Option<u64> {
+        if nodes <= MAX_EXPANDED_NODES {
+            return Some(nodes);
+        }
+        errors.push(SemaError::SolidTooLarge {
+            nodes,
+            limit: MAX_EXPANDED_NODES,
+            span,
+        });
+        None
     }
 
     fn reference(
@@ -112,7 +175,7 @@ impl<'a> Solids<'a> {
         span: Span,
         stack: &mut Vec<&'a str>,
         errors: &mut Vec<SemaError>,
-    ) -> Option<Solid> {
+    ) -> Option<Resolved> {
         let Some(decl) = self.decls.get(name).copied() else {
             if self.part_names.contains(&name) {
                 errors.push(SemaError::WrongKind {
@@ -155,6 +218,14 @@ impl<'a> Solids<'a> {
             Some(State::Done(solid)) => return solid.clone(),
             Some(State::InProgress) => return None,
             None => {}
+        }
+        if stack.len() >= MAX_NAME_DEPTH {
+            errors.push(SemaError::SolidChainTooLong {
+                name: stack[0].to_string(),
+                limit: MAX_NAME_DEPTH,
+                span,
+            });
+            return None;
         }
         self.state.insert(&decl.name.name, State::InProgress);
         stack.push(name);
@@ -244,35 +315,21 @@ fn check_polygon(
         return None;
     }
     let n = points.len();
-    for i in 0..n {
-        for j in i + 1..n {
-            if points[i] == points[j] {
-                errors.push(SemaError::BadPolygon {
-                    problem: "repeats a corner".into(),
-                    span: written[j].span,
-                    help: help.into(),
-                });
-                return None;
-            }
-        }
+    if let Some(j) = repeated_corner(&points) {
+        errors.push(SemaError::BadPolygon {
+            problem: "repeats a corner".into(),
+            span: written[j].span,
+            help: help.into(),
+        });
+        return None;
     }
-    for i in 0..n {
-        for j in i + 1..n {
-            // Adjacent edges share a corner; that is not a crossing.
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            let (a, b) = (points[i], points[(i + 1) % n]);
-            let (c, d) = (points[j], points[(j + 1) % n]);
-            if segments_meet(a, b, c, d) {
-                errors.push(SemaError::BadPolygon {
-                    problem: "crosses itself".into(),
-                    span: written[j].span,
-                    help: help.into(),
-                });
-                return None;
-            }
-        }
+    if let Some(j) = crossing_edge(&points) {
+        errors.push(SemaError::BadPolygon {
+            problem: "crosses itself".into(),
+            span: written[j].span,
+            help: help.into(),
+        });
+        return None;
     }
     let area2: f64 = (0..n)
         .map(|i| {
@@ -294,54 +351,112 @@ fn check_polygon(
     Some(points)
 }
 
-fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
-    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+/// The second corner of the first repeated pair `(i, j)`, `i < j`, in the
+/// order of `i` then `j`: by sorting, O(n log n).
+fn repeated_corner(points: &[[f64; 2]]) -> Option<usize> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    let key = |i: usize| (points[i][0], points[i][1]);
+    order.sort_by(|&a, &b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.total_cmp(&kb.0)
+            .then(ka.1.total_cmp(&kb.1))
+            .then(a.cmp(&b))
+    });
+    // Equal points are adjacent, by index within a run: the run's first two.
+    order
+        .chunk_by(|&a, &b| points[a] == points[b])
+        .filter(|run| run.len() > 1)
+        .map(|run| (run[0], run[1]))
+        .min()
+        .map(|(_, j)| j)
 }
 
-/// Whether segments ab and cd share a point (touching counts).
-fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
-    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
-    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-    {
-        return true;
+/// One edge of a polygon, by the index of its first corner.
+#[derive(Clone)]
+struct Edge {
+    index: usize,
+    line: geo::Line<f64>,
+}
+
+impl geo::algorithm::sweep::Cross for Edge {
+    type Scalar = f64;
+
+    fn line(&self) -> geo::Line<f64> {
+        self.line
     }
-    let on = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        r[0] >= p[0].min(q[0])
-            && r[0] <= p[0].max(q[0])
-            && r[1] >= p[1].min(q[1])
-            && r[1] <= p[1].max(q[1])
-    };
-    (d1 == 0.0 && on(c, d, a))
-        || (d2 == 0.0 && on(c, d, b))
-        || (d3 == 0.0 && on(a, b, c))
-        || (d4 == 0.0 && on(a, b, d))
+}
+
+/// The later of two edges that are not neighbours and share a point (touching
+/// counts), if any: a sweep over the edges (`geo`'s Bentley–Ottmann variant),
+/// O((n + m) log n) where m is the number of edge pairs overlapping along x.
+fn crossing_edge(points: &[[f64; 2]]) -> Option<usize> {
+    let n = points.len();
+    let edges = (0..n).map(|i| {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        Edge {
+            index: i,
+            line: geo::Line::new(
+                geo::Coord { x: a[0], y: a[1] },
+                geo::Coord { x: b[0], y: b[1] },
+            ),
+        }
+    });
+    geo::algorithm::sweep::Intersections::from_iter(edges)
+        .map(|(e, f, _)| (e.index.min(f.index), e.index.max(f.index)))
+        // Adjacent edges share a corner; that is not a crossing.
+        .find(|&(i, j)| j != i + 1 && !(i == 0 && j == n - 1))
+        .map(|(_, j)| j)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn square() -> Vec<[f64; 2]> {
+        vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
+    }
+
     #[test]
-    fn segments() {
-        assert!(segments_meet(
-            [0.0, 0.0],
-            [2.0, 2.0],
-            [0.0, 2.0],
-            [2.0, 0.0]
-        ));
-        assert!(!segments_meet(
-            [0.0, 0.0],
-            [1.0, 0.0],
-            [0.0, 1.0],
-            [1.0, 1.0]
-        ));
-        assert!(segments_meet(
+    fn a_bow_tie_crosses_at_its_third_edge() {
+        // Edges 0 (0,0)-(2,2) and 2 (2,0)-(0,2) cross; edges 1 and 3 are vertical.
+        let bow = vec![[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0]];
+        assert_eq!(crossing_edge(&bow), Some(2));
+        assert_eq!(crossing_edge(&square()), None);
+    }
+
+    #[test]
+    fn a_corner_on_another_edge_counts_as_crossing() {
+        // The fifth corner (1, 0) touches the first edge (0,0)-(2,0).
+        let touching = vec![
             [0.0, 0.0],
             [2.0, 0.0],
+            [2.0, 2.0],
+            [1.5, 1.0],
             [1.0, 0.0],
-            [1.0, 1.0]
-        ));
+            [0.0, 2.0],
+        ];
+        assert!(crossing_edge(&touching).is_some());
+    }
+
+    #[test]
+    fn the_first_repeated_pair_is_reported_at_its_second_corner() {
+        let mut points = square();
+        points.extend([[2.0, 2.0], [0.0, 0.0]]);
+        // (0, 5) comes before (2, 4): corner 0 repeats first.
+        assert_eq!(repeated_corner(&points), Some(5));
+        assert_eq!(repeated_corner(&square()), None);
+    }
+
+    #[test]
+    fn a_hundred_thousand_corners_on_a_circle_are_simple() {
+        let n = 100_000;
+        let circle: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        assert_eq!(repeated_corner(&circle), None);
+        assert_eq!(crossing_edge(&circle), None);
     }
 }

@@ -1,0 +1,638 @@
+//! Hostile inputs (issue 20): generated programs built to exhaust the compiler — deep nesting,
+//! exponential expansion, quadratic paths, huge lines. Each is written to a temporary file and
+//! run through the built `asmc` under a wall-clock bound ([`TIME_LIMIT`], then killed) and an
+//! address-space bound ([`MEMORY_LIMIT`], `setrlimit(RLIMIT_AS)` in the child); the case then
+//! asserts on the exit status and the diagnostic code. A panic (exit 101), an abort (SIGABRT,
+//! e.g. a stack overflow or a failed allocation) or a kill is always a failure.
+//!
+//! The bounds are generous ceilings, not speed claims: speed is measured side by side (see
+//! `docs/testing.md`). A case must finish in about two seconds once the fix is in.
+//! Add a case: generate the source, `let run = hostile("name", &source, &["check"]);`, then
+//! `run.assert_error("asmc::E0020")` (or `assert_clean`).
+
+use std::io::Read;
+use std::os::unix::process::CommandExt;
+use std::path::PathBuf;
+use std::process::{Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+mod common;
+
+/// The child is killed after this long.
+const TIME_LIMIT: Duration = Duration::from_secs(20);
+
+/// The child's address space: 2 GB, room for the 512 MB stack of the thread `main` runs the
+/// phases on, the binary and the allocations a sane input needs.
+const MEMORY_LIMIT: u64 = 2 << 30;
+
+/// What one bounded run of `asmc` gave.
+struct Run {
+    name: String,
+    status: ExitStatus,
+    /// Killed on reaching [`TIME_LIMIT`].
+    timed_out: bool,
+    elapsed: Duration,
+    stdout: String,
+    stderr: String,
+}
+
+/// Write `source` to a temporary `.asm` file and run `asmc <args…> FILE` on it under the bounds.
+fn hostile(name: &str, source: &str, args: &[&str]) -> Run {
+    hostile_within(name, source, args, TIME_LIMIT, MEMORY_LIMIT)
+}
+
+/// [`hostile`] under other bounds: killed after `time`, `memory` bytes of address space.
+fn hostile_within(name: &str, source: &str, args: &[&str], time: Duration, memory: u64) -> Run {
+    let path = scratch(name);
+    std::fs::write(&path, source).expect("the input is written");
+    let mut command = Command::new(env!("CARGO_BIN_EXE_asmc"));
+    command
+        .env("NO_COLOR", "1")
+        .args(args)
+        .arg(&path)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    // SAFETY: setrlimit is async-signal-safe; nothing else runs between fork and exec.
+    unsafe {
+        command.pre_exec(move || {
+            let limit = libc::rlimit {
+                rlim_cur: memory as libc::rlim_t,
+                rlim_max: memory as libc::rlim_t,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let start = Instant::now();
+    let mut child = command.spawn().expect("asmc starts");
+    // Read both pipes while waiting, so a long diagnostic cannot block the child.
+    let reader = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            String::from_utf8_lossy(&bytes).into_owned()
+        })
+    };
+    let stdout = reader(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let stderr = reader(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let mut timed_out = false;
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("asmc can be waited for") {
+            break status;
+        }
+        if start.elapsed() > time {
+            timed_out = true;
+            let _ = child.kill();
+            break child.wait().expect("the killed asmc is reaped");
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let elapsed = start.elapsed();
+    let _ = std::fs::remove_file(&path);
+    Run {
+        name: name.to_string(),
+        status,
+        timed_out,
+        elapsed,
+        stdout: stdout.join().expect("stdout is read"),
+        stderr: stderr.join().expect("stderr is read"),
+    }
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("hostile");
+    std::fs::create_dir_all(&dir).expect("the scratch directory is created");
+    dir.join(format!("{name}.asm"))
+}
+
+impl Run {
+    /// The start of stderr, enough to see what happened without flooding the test output.
+    fn excerpt(&self) -> String {
+        self.stderr.chars().take(3000).collect()
+    }
+
+    /// It ended by itself, neither killed, nor aborted, nor panicking.
+    fn assert_bounded(&self) {
+        use std::os::unix::process::ExitStatusExt;
+        assert!(
+            !self.timed_out,
+            "{}: killed after {:?}; stderr: {}",
+            self.name,
+            TIME_LIMIT,
+            self.excerpt()
+        );
+        assert_eq!(
+            self.status.signal(),
+            None,
+            "{}: ended by a signal (6 is an abort: a stack overflow or an allocation failing \
+             under the {MEMORY_LIMIT}-byte bound) after {:?}; stderr: {}",
+            self.name,
+            self.elapsed,
+            self.excerpt()
+        );
+        assert_ne!(
+            self.status.code(),
+            Some(101),
+            "{}: panicked; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+
+    /// It failed with exit status 1 and reported `code`.
+    fn assert_error(&self, code: &str) {
+        self.assert_bounded();
+        assert_eq!(
+            self.status.code(),
+            Some(1),
+            "{}: exit status; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+        assert!(
+            self.stderr.contains(code),
+            "{}: `{code}` is not reported; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+
+    /// It succeeded, with exit status 0.
+    fn assert_clean(&self) {
+        self.assert_bounded();
+        assert_eq!(
+            self.status.code(),
+            Some(0),
+            "{}: exit status; stderr: {}",
+            self.name,
+            self.excerpt()
+        );
+    }
+}
+
+/// `units mm deg` and the lines given.
+fn program(lines: impl IntoIterator<Item = String>) -> String {
+    let mut source = String::from("units mm deg\n");
+    for line in lines {
+        source.push_str(&line);
+        source.push('\n');
+    }
+    source
+}
+
+#[test]
+fn the_harness_runs_a_clean_file_and_sees_an_error() {
+    let clean = hostile(
+        "harness_clean",
+        &program(["part P = box(1, 2, 3)".to_string()]),
+        &["check"],
+    );
+    clean.assert_clean();
+    assert_eq!(clean.stdout, "");
+    let misspelt = hostile(
+        "harness_misspelt",
+        &program([
+            "solid Pin = box(1, 1, 1)".to_string(),
+            "part P = Pinn".to_string(),
+        ]),
+        &["check"],
+    );
+    misspelt.assert_error("asmc::E0101");
+    assert!(misspelt.stderr.contains("did you mean `Pin`?"));
+}
+
+// ───────────────────────────── depth ─────────────────────────────
+// Before the bounds, each of these overflowed the 512 MB stack (SIGABRT).
+
+#[test]
+fn three_hundred_thousand_nested_parentheses_are_e0020() {
+    let n = 300_000;
+    let source = program([format!(
+        "part P = {}box(1, 1, 1){}",
+        "(".repeat(n),
+        ")".repeat(n)
+    )]);
+    let run = hostile("nested_parentheses", &source, &["check"]);
+    run.assert_error("asmc::E0020");
+    assert!(run.stderr.contains("nested more than 32768 deep"));
+    // The printer reads the same file first: the same bound, the same code.
+    hostile("nested_parentheses_fmt", &source, &["fmt"]).assert_error("asmc::E0020");
+}
+
+#[test]
+fn two_hundred_thousand_nested_differences_are_e0020() {
+    let n = 200_000;
+    let source = program([format!(
+        "part P = {}box(1, 1, 1){}",
+        "box(1, 1, 1) - (".repeat(n),
+        ")".repeat(n)
+    )]);
+    hostile("nested_differences", &source, &["check"]).assert_error("asmc::E0020");
+}
+
+#[test]
+fn a_chain_of_a_hundred_thousand_intersections_is_e0021() {
+    // 10⁶ terms fail the same way, after 17 s of pest reading 13 MB; 10⁵ keep the case short.
+    let source = program([format!(
+        "part P = box(1, 1, 1){}",
+        " & box(1, 1, 1)".repeat(100_000)
+    )]);
+    let run = hostile("intersection_chain", &source, &["check"]);
+    run.assert_error("asmc::E0021");
+    assert!(run.stderr.contains("more than 32768 operations deep"));
+}
+
+#[test]
+fn a_chain_of_a_hundred_thousand_placements_is_e0021() {
+    let source = program([format!(
+        "part P = box(1, 1, 1){}",
+        " @ translate(0, 0, 0)".repeat(100_000)
+    )]);
+    hostile("placement_chain", &source, &["fmt"]).assert_error("asmc::E0021");
+}
+
+// ───────────────────────────── expansion ─────────────────────────────
+
+/// `solid S{i} = S{i-1} & S{i-1}`, `lines` times, and a part made of the last.
+fn doubling(lines: usize) -> String {
+    let mut source = vec!["solid S0 = box(1, 1, 1)".to_string()];
+    source.extend((1..=lines).map(|i| format!("solid S{i} = S{} & S{}", i - 1, i - 1)));
+    source.push(format!("part P = S{lines}"));
+    program(source)
+}
+
+#[test]
+fn solids_doubled_24_and_60_times_are_e0167() {
+    // Before: 24 lines (527 bytes) took 4.4 s and 2.3 GB; 60 ran out of memory.
+    for lines in [24, 60] {
+        let run = hostile(&format!("doubling_{lines}"), &doubling(lines), &["check"]);
+        run.assert_error("asmc::E0167");
+        // S16 is the first beyond the limit: 2¹⁷ − 1 nodes.
+        assert!(
+            run.stderr
+                .contains("expands to 131071 nodes, more than the 100000 allowed")
+        );
+    }
+}
+
+#[test]
+fn solids_doubled_15_times_check_clean() {
+    // 2¹⁶ − 1 = 65 535 nodes, within the limit.
+    hostile("doubling_15", &doubling(15), &["check"]).assert_clean();
+}
+
+/// A whole program: the `parts` (name, CSG), each placed on the table at the given position,
+/// in order, by a cylindrical robot that can reach them all.
+fn placed(parts: &[(String, String, [f64; 3])]) -> String {
+    let mut lines = vec!["units mm deg".to_string()];
+    lines.extend(
+        parts
+            .iter()
+            .map(|(name, csg, _)| format!("part {name} = {csg}")),
+    );
+    lines.extend(
+        [
+            "workcell Cell {",
+            "  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)",
+            "  robot Arm cylindrical {",
+            "    d1 600",
+            "    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2",
+            "    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2",
+            "    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2",
+            "  }",
+            "  gripper Grip opening 0..130 actuation 0.2 s",
+        ]
+        .map(String::from),
+    );
+    lines.extend(
+        parts
+            .iter()
+            .map(|(name, _, _)| format!("  stock {name} at (-300, 300, 0)")),
+    );
+    lines.push("}".into());
+    lines.push("program Build on Cell {".into());
+    for (i, (name, _, [x, y, z])) in parts.iter().enumerate() {
+        let on = if *z == 0.0 {
+            "Table".to_string()
+        } else {
+            parts[i - 1].0.clone()
+        };
+        lines.push(format!(
+            "  AT{} {{ pick {name} place {name} on {on} at ({x}, {y}, {z}) }}",
+            i + 1
+        ));
+    }
+    lines.push("}".into());
+    program_lines(lines)
+}
+
+fn program_lines(lines: Vec<String>) -> String {
+    lines.join("\n") + "\n"
+}
+
+// ───────────────────────────── quadratic paths ─────────────────────────────
+
+/// The corners of a regular polygon of `n` corners and radius 100 mm about (150, 150).
+fn circle(n: usize) -> String {
+    let corners: Vec<String> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            format!(
+                "({:.6}, {:.6})",
+                150.0 + 100.0 * a.cos(),
+                150.0 + 100.0 * a.sin()
+            )
+        })
+        .collect();
+    format!("[{}]", corners.join(", "))
+}
+
+#[test]
+fn a_prism_of_a_hundred_thousand_corners_is_checked_and_placed() {
+    // Before: 32 s in the polygon checks, every pair of corners and of edges compared.
+    let part = (
+        "P".to_string(),
+        format!("prism({}, h: 10)", circle(100_000)),
+        [200.0, 0.0, 0.0],
+    );
+    hostile("prism_100000", &placed(&[part]), &["check"]).assert_clean();
+}
+
+#[test]
+fn a_comb_of_a_hundred_and_fifty_thousand_corners_is_checked() {
+    // Before: 81 s. Teeth 1 mm wide and 10 mm high on a 1 mm spine.
+    let teeth = 150_000 / 4;
+    let mut corners = vec!["(0, -1)".to_string()];
+    for i in 0..teeth {
+        let x = 2 * i;
+        corners.extend([format!("({x}, 10)"), format!("({}, 10)", x + 1)]);
+        if i + 1 < teeth {
+            corners.extend([format!("({}, 0)", x + 1), format!("({}, 0)", x + 2)]);
+        }
+    }
+    corners.push(format!("({}, -1)", 2 * teeth - 1));
+    let source = program([format!("part P = prism([{}], h: 10)", corners.join(", "))]);
+    hostile("comb_150000", &source, &["check"]).assert_clean();
+}
+
+#[test]
+fn a_self_crossing_prism_of_a_hundred_thousand_corners_is_e0122() {
+    // The circle with corners 10 and 20 swapped: their edges cross the ones between.
+    let mut corners: Vec<String> = circle(100_000)
+        .trim_matches(['[', ']'])
+        .split("), ")
+        .map(|c| c.trim_end_matches(')').to_string() + ")")
+        .collect();
+    corners.swap(10, 20);
+    let source = program([format!("part P = prism([{}], h: 10)", corners.join(", "))]);
+    let run = hostile("crossing_prism_100000", &source, &["check"]);
+    run.assert_error("asmc::E0122");
+    assert!(run.stderr.contains("crosses itself"));
+}
+
+#[test]
+fn thirty_thousand_misspelt_names_among_thirty_thousand_solids_are_all_reported() {
+    // Before: over 120 s, every misspelt name compared with every solid.
+    let n = 30_000;
+    let mut lines: Vec<String> = (0..n)
+        .map(|i| format!("solid Solid{i} = box(1, 1, 1)"))
+        .collect();
+    lines.extend((0..n).map(|i| format!("part P{i} = Solidx{i}")));
+    let run = hostile("misspelt_names", &program(lines), &["check"]);
+    // Only the first hundred diagnostics are drawn: the unused solids' warnings (W0170).
+    run.assert_error("asmc::W0170");
+    assert!(
+        run.stderr.contains("30000 errors, 30000 warnings"),
+        "{}",
+        run.excerpt()
+    );
+}
+
+#[test]
+fn a_misspelt_name_of_300_000_characters_is_e0101() {
+    // Before: about 9·10¹⁰ edit-distance cells (30 000 characters took 3.4 s).
+    let name = "Q".repeat(300_000);
+    let source = program([
+        format!("solid {name} = box(1, 1, 1)"),
+        format!("part P = {}R", &name[1..]),
+    ]);
+    hostile("long_misspelt_name", &source, &["check"]).assert_error("asmc::E0101");
+}
+
+#[test]
+fn a_chain_of_33_000_named_solids_is_e0168() {
+    // `solid S{i} = S{i-1}`: no node is added, but resolving S33000 recurses through every name.
+    let mut lines = vec!["solid S0 = box(1, 1, 1)".to_string()];
+    lines.extend((1..=33_000).map(|i| format!("solid S{i} = S{}", i - 1)));
+    lines.push("part P = S33000".into());
+    // The solids below the cut are never used (W0170, drawn first): read the JSON, which has all.
+    let run = hostile(
+        "named_chain",
+        &program(lines),
+        &["check", "--format", "json"],
+    );
+    run.assert_bounded();
+    assert_eq!(run.status.code(), Some(1), "{}", run.excerpt());
+    assert_eq!(run.stdout.matches("\"asmc::E0168\"").count(), 1);
+    assert!(
+        run.stdout
+            .contains("the solid `S33000` is defined through more than 32768 other solids")
+    );
+}
+
+// ───────────────────────────── long lines ─────────────────────────────
+
+#[test]
+fn a_megabyte_line_elsewhere_leaves_a_short_lines_snippet() {
+    // Before: one line over 2 000 characters anywhere turned every snippet off.
+    let source = program([
+        // 1 MB keeps the case short; 10 MB behaves the same.
+        format!("// {}", "x".repeat(1_000_000)),
+        String::new(),
+        "part P = box(1, 1, 1) + Pinn".to_string(),
+        String::new(),
+        format!("part Q = box(1, 1, 1) {}+ Qinn", " ".repeat(3_000)),
+    ]);
+    let run = hostile("long_line_elsewhere", &source, &["check"]);
+    run.assert_error("asmc::E0101");
+    // The short line's error is drawn with its snippet; the long line's as `at FILE:LINE:COLUMN`.
+    assert!(
+        run.stderr.contains(" 4 │ part P = box(1, 1, 1) + Pinn"),
+        "{}",
+        run.excerpt()
+    );
+    assert!(
+        run.stderr
+            .contains("long_line_elsewhere.asm:6:3025: not defined"),
+        "{}",
+        run.excerpt()
+    );
+}
+
+// ───────────────────────────── geometry ─────────────────────────────
+
+#[test]
+fn a_plate_less_5_000_holes_one_after_the_other_is_e0207() {
+    // Before: 2 000 such holes took 7 s, growing as the square (5 000: minutes).
+    let n = 5_000;
+    let holes: String = (0..n)
+        .map(|i| {
+            format!(
+                " - box(1, 1, 10) @ translate({}, {}, 0)",
+                2 * (i % 71) + 1,
+                2 * (i / 71) + 1
+            )
+        })
+        .collect();
+    let part = (
+        "P".to_string(),
+        format!("box(143, 143, 10){holes}"),
+        [200.0, 0.0, 0.0],
+    );
+    let run = hostile("holes_5000", &placed(&[part]), &["check"]);
+    run.assert_error("asmc::E0207");
+    assert!(run.stderr.contains("5001 primitives"), "{}", run.excerpt());
+}
+
+#[test]
+fn a_column_of_5_000_boxes_checks_clean() {
+    // Each box is near all those under it in plan. Before: every pair's faces and volumes were
+    // compared (4 000 boxes: 7.1 s; 10 000 about 35 s); now only neighbours in height.
+    let parts: Vec<(String, String, [f64; 3])> = (0..5_000)
+        .map(|i| {
+            (
+                format!("P{i}"),
+                "box(10, 10, 1)".to_string(),
+                [200.0, 0.0, i as f64],
+            )
+        })
+        .collect();
+    hostile("column_5000", &placed(&parts), &["check"]).assert_clean();
+}
+
+// ───────────────────── motion, sequences and outputs ─────────────────────
+
+#[test]
+fn limits_that_would_make_a_cycle_of_centuries_are_refused_at_check_time() {
+    // `vmax 1e-300 mm/s` overflowed the sample count (E9999, capacity overflow).
+    let source = common::free_parts(2).replace("vmax 400 mm/s", "vmax 1e-300 mm/s");
+    hostile("vmax_1e-300", &source, &["compile", "-o", "/dev/null"]).assert_error("asmc::E0120");
+    // `actuation 1e9 s` asked for a 6.4 TB allocation and aborted.
+    let source = common::free_parts(2).replace("actuation 0.2 s", "actuation 1e9 s");
+    hostile("actuation_1e9", &source, &["compile", "-o", "/dev/null"]).assert_error("asmc::E0120");
+}
+
+#[test]
+fn samples_are_streamed_to_the_file_not_collected() {
+    // 30.6 s at 10 kHz: 306 000 samples, collected before being written they
+    // did not fit in 640 MB beside the 512 MB stack (an abort); streamed, they do.
+    let source = std::fs::read_to_string("examples/sample4.asm").expect("the sample");
+    let out = scratch("streamed").with_extension("json");
+    let args = [
+        "compile",
+        "--rate",
+        "20000",
+        "-o",
+        out.to_str().expect("UTF-8"),
+    ];
+    let run = hostile_within("streamed", &source, &args, TIME_LIMIT, 640 << 20);
+    run.assert_clean();
+    let written = std::fs::metadata(&out)
+        .expect("the trajectory is written")
+        .len();
+    assert!(written > 50_000_000, "{written} bytes for 306 000 points");
+    let _ = std::fs::remove_file(&out);
+}
+
+#[test]
+fn a_window_of_sequences_of_24_free_parts_starts_at_once() {
+    // 24! = 620 448 401 733 239 439 360 000 sequences; `--limit 1` counted the
+    // completions of every downset below the first (20 s and 1.2 GB), `--skip`
+    // past the end never ended.
+    let source = common::free_parts(24);
+    let run = hostile("free24", &source, &["plan", "--sequences", "--limit", "2"]);
+    run.assert_clean();
+    assert_eq!(run.stdout.lines().count(), 2);
+    let run = hostile(
+        "free24_skip",
+        &source,
+        &[
+            "plan",
+            "--sequences",
+            "--limit",
+            "1",
+            "--skip",
+            "620448401733239439359999",
+        ],
+    );
+    run.assert_clean();
+    assert!(
+        run.stdout
+            .starts_with("SeqNo : 620448401733239439360000 Table => P23 => P22")
+    );
+    let out = scratch("free24_out").with_extension("");
+    let dir = out.to_str().expect("UTF-8");
+    let run = hostile(
+        "free24_reseq",
+        &source,
+        &["resequence", "-o", dir, "--limit", "1"],
+    );
+    run.assert_clean();
+    assert!(
+        run.stderr
+            .contains("1 of 620448401733239439360000 feasible programs written")
+    );
+    let run = hostile(
+        "free24_past",
+        &source,
+        &[
+            "resequence",
+            "-o",
+            dir,
+            "--skip",
+            "10000000000000000000000000",
+            "--limit",
+            "5",
+        ],
+    );
+    run.assert_clean();
+    assert!(
+        run.stderr
+            .contains("0 of 620448401733239439360000 feasible programs written")
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn resequence_all_streams_its_programs() {
+    // 12 free parts, 479 001 600 programs: the orders were all collected before
+    // the first compile (out of memory in seconds). Streamed, the run is still
+    // writing programs, in bounded memory, when it is stopped.
+    let source = common::free_parts(12);
+    let out = scratch("free12_all").with_extension("");
+    let dir = out.to_str().expect("UTF-8");
+    let run = hostile_within(
+        "free12_all",
+        &source,
+        &["resequence", "-o", dir, "--all"],
+        Duration::from_secs(4),
+        MEMORY_LIMIT,
+    );
+    assert!(run.timed_out, "still running after 4 s: {}", run.excerpt());
+    let _ = std::fs::remove_dir_all(&out);
+}
