@@ -18,8 +18,9 @@ use std::time::{Duration, Instant};
 
 mod common;
 
-/// The child is killed after this long.
-const TIME_LIMIT: Duration = Duration::from_secs(20);
+/// The child is killed after this long: a ceiling that tells a hang from a slow run on a
+/// loaded 2-core machine (each case takes a few seconds alone), not a speed claim.
+const TIME_LIMIT: Duration = Duration::from_secs(60);
 
 /// The child's address space: 2 GB, room for the 512 MB stack of the thread `main` runs the
 /// phases on, the binary and the allocations a sane input needs.
