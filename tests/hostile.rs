@@ -539,24 +539,29 @@ fn limits_that_would_make_a_cycle_of_centuries_are_refused_at_check_time() {
 }
 
 #[test]
-fn samples_are_streamed_to_the_file_not_collected() {
-    // 30.6 s at 10 kHz: 306 000 samples, collected before being written they
-    // did not fit in 640 MB beside the 512 MB stack (an abort); streamed, they do.
+fn a_long_trajectory_is_written_within_the_bounds() {
+    // 30.6 s at 10 kHz: 306 145 samples, streamed (measured side by side: 5.8 MB
+    // of memory, where collecting them took 257 MB; see docs/compiling.md).
     let source = std::fs::read_to_string("examples/sample4.asm").expect("the sample");
     let out = scratch("streamed").with_extension("json");
     let args = [
         "compile",
         "--rate",
-        "20000",
+        "10000",
         "-o",
         out.to_str().expect("UTF-8"),
     ];
-    let run = hostile_within("streamed", &source, &args, TIME_LIMIT, 640 << 20);
+    let run = hostile("streamed", &source, &args);
     run.assert_clean();
+    assert!(
+        run.stderr.contains("(306145 samples at 10000 Hz)"),
+        "{}",
+        run.excerpt()
+    );
     let written = std::fs::metadata(&out)
         .expect("the trajectory is written")
         .len();
-    assert!(written > 50_000_000, "{written} bytes for 306 000 points");
+    assert_eq!(written, 77_132_138);
     let _ = std::fs::remove_file(&out);
 }
 
