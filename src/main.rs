@@ -462,13 +462,7 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
         }
         if out.sequences {
             // `None`: too many to count.
-            let remaining = plan.sequence_count().map(|total| {
-                if &skip < total {
-                    total - &skip
-                } else {
-                    BigUint::ZERO
-                }
-            });
+            let remaining = plan.sequences_after(&skip);
             let beyond_guard = remaining
                 .as_ref()
                 .is_none_or(|r| r > &BigUint::from(SEQUENCE_GUARD));

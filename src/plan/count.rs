@@ -100,12 +100,11 @@ fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint)
 }
 
 /// For each element, the elements below it and above it in the transitive closure.
-fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
-    let n = poset.len();
-    // Kahn's order: every element after its predecessors.
+/// Kahn's order: every element after its predecessors.
+fn topological_order(poset: &Poset) -> Vec<usize> {
     let succs = super::poset::successors(poset);
     let mut indegree: Vec<usize> = poset.preds.iter().map(Vec::len).collect();
-    let mut order: Vec<usize> = (0..n).filter(|&x| indegree[x] == 0).collect();
+    let mut order: Vec<usize> = (0..poset.len()).filter(|&x| indegree[x] == 0).collect();
     let mut i = 0;
     while i < order.len() {
         for &y in &succs[order[i]] {
@@ -116,6 +115,12 @@ fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
         }
         i += 1;
     }
+    order
+}
+
+fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
+    let n = poset.len();
+    let order = topological_order(poset);
     let words = n.div_ceil(64);
     let mut down = vec![vec![0u64; words]; n];
     for &x in &order {
@@ -155,18 +160,13 @@ fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
 /// cannot succeed is refused before it starts.
 fn surely_too_wide(poset: &Poset) -> bool {
     let n = poset.len();
-    let succs = super::poset::successors(poset);
-    let mut indegree: Vec<usize> = poset.preds.iter().map(Vec::len).collect();
     let mut height = vec![0usize; n];
-    let mut ready: Vec<usize> = (0..n).filter(|&x| indegree[x] == 0).collect();
-    while let Some(x) = ready.pop() {
-        for &y in &succs[x] {
-            height[y] = height[y].max(height[x] + 1);
-            indegree[y] -= 1;
-            if indegree[y] == 0 {
-                ready.push(y);
-            }
-        }
+    for x in topological_order(poset) {
+        height[x] = poset.preds[x]
+            .iter()
+            .map(|&p| height[p] + 1)
+            .max()
+            .unwrap_or(0);
     }
     let mut layers = vec![0u64; n];
     for h in height {

@@ -57,6 +57,17 @@ impl Plan {
         self.counts.as_ref().map(|c| &c.sequences)
     }
 
+    /// How many sequences come after the first `skip`, if they could be counted.
+    pub fn sequences_after(&self, skip: &num_bigint::BigUint) -> Option<num_bigint::BigUint> {
+        self.sequence_count().map(|total| {
+            if skip < total {
+                total - skip
+            } else {
+                num_bigint::BigUint::ZERO
+            }
+        })
+    }
+
     /// The name of row `i` of the matrices: 0 is the table.
     pub fn name(&self, i: usize) -> &str {
         if i == 0 {

@@ -102,13 +102,7 @@ pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Cho
         });
     }
     // `None`: too many to count, more than any guard.
-    let remaining: Option<BigUint> = plan.sequence_count().map(|total| {
-        if &selection.skip < total {
-            total - &selection.skip
-        } else {
-            BigUint::ZERO
-        }
-    });
+    let remaining = plan.sequences_after(&selection.skip);
     let guard = BigUint::from(PROGRAM_GUARD);
     let beyond_guard = remaining.as_ref().is_none_or(|r| r > &guard);
     if selection.best.is_none() && selection.limit.is_none() && !selection.all && beyond_guard {
