@@ -1,6 +1,6 @@
 //! The checked model of each example: taught order, SI units, resolved tasks.
 
-use asmc::sema::model::{OpKind, PartId, RobotKind, Support};
+use asmc::sema::model::{PartId, RobotKind, Support};
 use asmc::sema::{Model, analyse};
 use std::f64::consts::PI;
 
@@ -60,16 +60,7 @@ fn units_are_converted_to_si() {
 #[test]
 fn supports_resolve_to_parts_in_taught_order() {
     let m = model("sample4");
-    let place = |task: usize| {
-        m.program.tasks[task]
-            .ops
-            .iter()
-            .find_map(|op| match &op.kind {
-                OpKind::Place { supports, .. } => Some(supports.clone()),
-                _ => None,
-            })
-            .expect("a place")
-    };
+    let place = |task: usize| m.program.tasks[task].placement.supports.clone();
     assert_eq!(place(0), vec![Support::Table]);
     assert_eq!(
         place(2),

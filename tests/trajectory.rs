@@ -88,7 +88,7 @@ fn joint_segments_last_exactly_the_closed_form_minimum() {
                 assert!(
                     (segment.duration - minimum).abs() < 1e-9,
                     "{name} {}",
-                    segment.step
+                    trajectory.step_of(segment).label
                 );
                 // Every joint arrives, at rest, at the end.
                 let (q, v, _) = trajectory_state_at_end(&trajectory, segment);
@@ -96,7 +96,7 @@ fn joint_segments_last_exactly_the_closed_form_minimum() {
                     assert!(
                         (q[k] - segment.to[k]).abs() < 1e-9 && v[k].abs() < 1e-9,
                         "{name} {}",
-                        segment.step
+                        trajectory.step_of(segment).label
                     );
                 }
             }
@@ -123,7 +123,7 @@ fn the_gripper_holds_each_part_from_grasp_to_release() {
         .segments
         .iter()
         .filter(|s| s.closed)
-        .map(|s| s.step.as_str())
+        .map(|s| trajectory.step_of(s).label.as_str())
         .collect();
     assert!(closed.iter().any(|s| s.starts_with("pick P1: lift")));
     assert!(closed.iter().any(|s| s.starts_with("place P4: insert")));

@@ -8,11 +8,10 @@
 //! its final pose. Units are metres, z up (glTF's y up is reached by one
 //! rotation at the root).
 
-use crate::geom::{Scene, Stack, build};
+use crate::geom::{Scene, Stack};
 use crate::kin;
-use crate::sema::model::{Model, Pose, RobotKind};
+use crate::sema::model::{Model, PartId, RobotKind};
 use crate::traj::Trajectory;
-use crate::traj::lower::{grasp_point, held_pose};
 use serde_json::{Value, json};
 
 /// A growing binary buffer and the glTF views and accessors into it.
@@ -178,31 +177,21 @@ pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> 
         }
     };
 
-    for (k, part) in model.parts.iter().enumerate() {
-        let local = build::stack(&part.solid).unwrap_or_default();
-        let (p, i) = stack_mesh(&local);
+    for (k, (part, shape)) in model.parts.iter().zip(&scene.shapes).enumerate() {
+        let (p, i) = stack_mesh(&shape.local);
         meshes.push(b.mesh(&p, &i, k % palette.len()));
-        let g = grasp_point(&local);
-        let final_pose = scene_final_pose(model, k);
-        // Where the part is at each sample: in stock until its task grasps
-        // it, in the gripper, then in its final pose.
-        let mine = model.program.tasks.iter().position(|t| t.part.0 == k);
+        // Where the part is at each sample: in stock until its task (task k)
+        // grasps it, in the gripper, then in its final pose.
         let mut released = false;
         let mut translation = Vec::with_capacity(samples.len() * 3);
         let mut rotation = Vec::with_capacity(samples.len() * 4);
         for (s, tool) in samples.iter().zip(&tools) {
-            let now = model.program.tasks.iter().position(|t| t.label == s.task);
-            let carried = s.closed && now.is_some() && now == mine;
-            let after = match (now, mine) {
-                (Some(now), Some(mine)) => now > mine,
-                (None, _) => true,
-                _ => false,
-            };
-            let pose = if carried {
+            let step = trajectory.step_of(&trajectory.segments[s.segment]);
+            let pose = if step.carried == Some(PartId(k)) {
                 released = true;
-                held_pose(g, tool)
-            } else if released || after {
-                final_pose
+                shape.held_at(tool.position, tool.yaw)
+            } else if released || step.task.is_none_or(|t| t > k) {
+                shape.final_pose
             } else {
                 part.stock
             };
@@ -280,17 +269,6 @@ pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> 
         "accessors": b.accessors,
     });
     pack(&document, b.bin)
-}
-
-fn scene_final_pose(model: &Model, k: usize) -> Pose {
-    model.program.tasks[k]
-        .ops
-        .iter()
-        .find_map(|op| match &op.kind {
-            crate::sema::model::OpKind::Place { at, .. } => Some(*at),
-            _ => None,
-        })
-        .unwrap_or(model.parts[k].stock)
 }
 
 /// The GLB container: header, JSON chunk, BIN chunk, each 4-byte aligned.

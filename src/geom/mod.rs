@@ -17,17 +17,21 @@ pub use error::GeomError;
 pub use region::Region;
 pub use stack::Stack;
 
-use crate::sema::model::{Model, OpKind, PartId, Support};
+use crate::sema::model::{Model, PartId, Pose, Support};
 use crate::syntax::Span;
 use crate::syntax::printer;
 use stack::Aabb;
 use std::cell::Cell;
 
-/// The assembled scene: the table and every part in its final pose.
+/// The assembled scene: the table and every part in its final pose, with
+/// what lowering and the pictures need of each part (its own solid, its
+/// grasp, its final pose), built once.
 pub struct Scene {
     pub table: Stack,
-    /// In the taught order.
+    /// In the taught order, each in its final pose.
     pub parts: Vec<Stack>,
+    /// In the taught order: each part in its own frame.
+    pub shapes: Vec<Shape>,
     pub footprints: Vec<Region>,
     bounds: Vec<Option<Aabb>>,
     exact_tests: Cell<usize>,
@@ -74,28 +78,42 @@ impl Scene {
             model.table.span,
             &mut errors,
         );
-        let parts: Vec<Stack> = model
+        let shapes: Vec<Shape> = model
             .parts
             .iter()
             .enumerate()
             .map(|(i, p)| {
-                let local = solid(&p.solid, &p.name, p.span, &mut errors);
-                build::placed(&local, &final_pose(model, PartId(i)))
+                Shape::new(
+                    solid(&p.solid, &p.name, p.span, &mut errors),
+                    final_pose(model, PartId(i)),
+                )
             })
             .collect();
         if !errors.is_empty() {
             return Err(errors);
         }
-        Ok(Scene::new(table, parts))
+        Ok(Scene::of_shapes(table, shapes))
     }
 
-    /// A scene of already built solids (for tests and benchmarks).
+    /// A scene of already built solids, each its own frame (for tests and benchmarks).
     pub fn new(table: Stack, parts: Vec<Stack>) -> Scene {
+        let at_origin = Pose::turn(0.0);
+        let shapes = parts.into_iter().map(|p| Shape::new(p, at_origin)).collect();
+        Scene::of_shapes(table, shapes)
+    }
+
+    /// The scene of parts given in their own frames, each in its final pose.
+    fn of_shapes(table: Stack, shapes: Vec<Shape>) -> Scene {
+        let parts: Vec<Stack> = shapes
+            .iter()
+            .map(|s| build::placed(&s.local, &s.final_pose))
+            .collect();
         let footprints = parts.iter().map(Stack::footprint).collect();
         let bounds = parts.iter().map(Stack::bounds).collect();
         Scene {
             table,
             parts,
+            shapes,
             footprints,
             bounds,
             exact_tests: Cell::new(0),
@@ -140,16 +158,71 @@ const EMPTY_RECT: region::Rect = region::Rect {
     max: [f64::NEG_INFINITY; 2],
 };
 
+/// A part in its own frame, as lowering and the pictures use it.
+#[derive(Clone, Debug)]
+pub struct Shape {
+    /// The solid in the part's own frame.
+    pub local: Stack,
+    /// Where the gripper holds it.
+    pub grasp: Grasp,
+    /// Where its task places it.
+    pub final_pose: Pose,
+}
+
+/// Where the gripper holds a part, in the part's frame: the middle of its
+/// footprint's box, at its top.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grasp {
+    pub point: [f64; 3],
+    /// How far the part hangs below the grasp point.
+    pub hang: f64,
+    /// The narrower side of its footprint's box.
+    pub width: f64,
+}
+
+impl Shape {
+    fn new(local: Stack, final_pose: Pose) -> Shape {
+        let b = local.bounds().unwrap_or(Aabb {
+            min: [0.0; 3],
+            max: [0.0; 3],
+        });
+        let grasp = Grasp {
+            point: local.bounds().map_or([0.0; 3], |b| {
+                [
+                    0.5 * (b.min[0] + b.max[0]),
+                    0.5 * (b.min[1] + b.max[1]),
+                    b.max[2],
+                ]
+            }),
+            hang: b.max[2] - b.min[2],
+            width: (b.max[0] - b.min[0]).min(b.max[1] - b.min[1]),
+        };
+        Shape {
+            local,
+            grasp,
+            final_pose,
+        }
+    }
+
+    /// The pose of the part when the gripper holding it is at `tool` (its
+    /// grasp point and yaw).
+    pub fn held_at(&self, tool: [f64; 3], yaw: f64) -> Pose {
+        Pose::holding(self.grasp.point, tool, yaw)
+    }
+
+    /// Where the gripper's grasp point is when the part is at `pose`.
+    pub fn grasp_at(&self, pose: &Pose) -> [f64; 3] {
+        pose.apply(self.grasp.point)
+    }
+}
+
 /// Where the task of part `id` places it.
-fn final_pose(model: &Model, id: PartId) -> crate::sema::model::Pose {
-    model.program.tasks[id.0]
-        .ops
-        .iter()
-        .find_map(|op| match &op.kind {
-            OpKind::Place { at, .. } => Some(*at),
-            _ => None,
-        })
-        .unwrap_or(model.part(id).stock)
+fn final_pose(model: &Model, id: PartId) -> Pose {
+    model
+        .program
+        .tasks
+        .get(id.0)
+        .map_or(model.part(id).stock, |t| t.placement.at)
 }
 
 /// Check every placement against the shapes: supports touch, nothing else is
@@ -162,12 +235,7 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
     let mut errors = Vec::new();
     let table_bounds = scene.table.bounds();
     for (i, task) in model.program.tasks.iter().enumerate() {
-        let Some((span, claimed)) = task.ops.iter().find_map(|op| match &op.kind {
-            OpKind::Place { supports, .. } => Some((op.span, supports.clone())),
-            _ => None,
-        }) else {
-            continue;
-        };
+        let (span, claimed) = (task.placement.span, &task.placement.supports);
         let part = &scene.parts[i];
         let name = &model.parts[i].name;
         let Some(bounds) = scene.bounds[i] else {
@@ -252,7 +320,7 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
             });
             continue;
         }
-        for s in &claimed {
+        for s in claimed {
             if touching.iter().any(|(t, _)| t == s) {
                 continue;
             }

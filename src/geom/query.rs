@@ -2,7 +2,7 @@
 
 use super::region::{AREA_TOLERANCE, Region};
 use super::stack::{Stack, Z_TOLERANCE};
-use crate::sema::model::Axis;
+use crate::sema::model::{Axis, Pose};
 use crate::syntax::ast::Dim;
 
 /// Volumes at or below this (m³, i.e. 10⁻³ mm³) count as no overlap.
@@ -164,19 +164,20 @@ impl Pieces {
         self.bounds
     }
 
-    /// A box holding the pieces turned by `yaw` about z and moved by `offset`
-    /// (the turned corners of their box: cheap, and never too small).
-    pub fn placed_bounds(&self, yaw: f64, offset: [f64; 3]) -> Option<super::stack::Aabb> {
+    /// A box holding the pieces at `pose` (the moved corners of their box:
+    /// cheap, and never too small).
+    pub fn placed_bounds(&self, pose: &Pose) -> Option<super::stack::Aabb> {
         let b = self.bounds?;
-        let (s, c) = yaw.sin_cos();
         let corners = [
             [b.min[0], b.min[1]],
             [b.max[0], b.min[1]],
             [b.min[0], b.max[1]],
             [b.max[0], b.max[1]],
-        ];
-        let xs = corners.map(|p| c * p[0] - s * p[1] + offset[0]);
-        let ys = corners.map(|p| s * p[0] + c * p[1] + offset[1]);
+        ]
+        .map(|p| pose.apply_xy(p));
+        let xs = corners.map(|p| p[0]);
+        let ys = corners.map(|p| p[1]);
+        let offset = pose.position;
         let lo = |v: [f64; 4]| v.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = |v: [f64; 4]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         Some(super::stack::Aabb {
@@ -185,15 +186,10 @@ impl Pieces {
         })
     }
 
-    /// The same pieces turned by `yaw` about z, then moved by `offset`.
-    pub fn placed(&self, yaw: f64, offset: [f64; 3]) -> Pieces {
-        let (s, c) = yaw.sin_cos();
-        let map = |p: [f64; 2]| {
-            [
-                c * p[0] - s * p[1] + offset[0],
-                s * p[0] + c * p[1] + offset[1],
-            ]
-        };
+    /// The same pieces at `pose`.
+    pub fn placed(&self, pose: &Pose) -> Pieces {
+        let map = |p: [f64; 2]| pose.apply_xy(p);
+        let offset = pose.position;
         let pieces: Vec<Piece> = self
             .pieces
             .iter()

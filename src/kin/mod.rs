@@ -7,7 +7,7 @@
 
 use crate::sema::model::{Joint, JointKind, Robot, RobotKind};
 use crate::syntax::ast::Dim;
-use nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, IsometryMatrix3, Matrix4, Rotation3, Translation3, UnitQuaternion, Vector3};
 use std::f64::consts::{PI, TAU};
 
 /// Where the tool is: the grasp point (m) and the gripper's yaw (rad).
@@ -15,6 +15,34 @@ use std::f64::consts::{PI, TAU};
 pub struct ToolPose {
     pub position: [f64; 3],
     pub yaw: f64,
+}
+
+/// A tool pose in SE(3): the tool frame in the world, as a rotation matrix
+/// and a translation (a matrix keeps a yaw's sine and cosine exact).
+pub type Frame = IsometryMatrix3<f64>;
+
+impl ToolPose {
+    /// The tool frame: at the grasp point, turned by the yaw about the vertical.
+    pub fn frame(&self) -> Frame {
+        let [x, y, z] = self.position;
+        Frame::from_parts(
+            Translation3::new(x, y, z),
+            Rotation3::from_axis_angle(&Vector3::z_axis(), self.yaw),
+        )
+    }
+
+    /// The upright tool pose of a frame, or `None` where its z axis is not vertical.
+    pub fn upright(frame: &Frame) -> Option<ToolPose> {
+        let r = frame.rotation.matrix();
+        if r[(2, 2)] < 1.0 - 1e-12 {
+            return None;
+        }
+        let t = frame.translation.vector;
+        Some(ToolPose {
+            position: [t[0], t[1], t[2]],
+            yaw: r[(1, 0)].atan2(r[(0, 0)]),
+        })
+    }
 }
 
 /// Why a tool pose has no joint solution.

@@ -20,7 +20,7 @@ pub use matrices::Matrices;
 pub use poset::Poset;
 
 use crate::geom::{Scene, query};
-use crate::sema::model::{Model, OpKind, PartId, Support};
+use crate::sema::model::{Model, PartId, Support};
 use crate::syntax::Span;
 use count::Counts;
 
@@ -103,11 +103,7 @@ pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<
         .program
         .tasks
         .iter()
-        .filter(|t| {
-            t.ops.iter().any(|op| {
-                matches!(&op.kind, OpKind::Place { supports, .. } if supports.contains(&Support::Table))
-            })
-        })
+        .filter(|t| t.placement.supports.contains(&Support::Table))
         .count();
     let matrices = Matrices::deduce(n, on_table > 1, |i, j| {
         scene.footprints_overlap(PartId(i), PartId(j))
@@ -145,14 +141,8 @@ pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<
 
 /// The place of part `i`: its span and insertion direction.
 fn place_of(model: &Model, i: usize) -> (Span, crate::sema::model::Axis) {
-    model.program.tasks[i]
-        .ops
-        .iter()
-        .find_map(|op| match &op.kind {
-            OpKind::Place { along, .. } => Some((op.span, *along)),
-            _ => None,
-        })
-        .unwrap_or((model.program.tasks[i].span, crate::sema::model::Axis::NEG_Z))
+    let placement = &model.program.tasks[i].placement;
+    (placement.span, placement.along)
 }
 
 /// A constraint says the earlier part goes first; the geometry must agree:

@@ -111,11 +111,47 @@ impl std::fmt::Display for Axis {
     }
 }
 
-/// A position (metres) and a turn about z (radians).
+/// A position (metres) and a turn about z (radians): a rigid motion that
+/// turns about the vertical, then moves. The one place a pose is applied.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
     pub position: [f64; 3],
     pub yaw: f64,
+}
+
+impl Pose {
+    /// The pose that turns by `yaw` only.
+    pub fn turn(yaw: f64) -> Pose {
+        Pose {
+            position: [0.0; 3],
+            yaw,
+        }
+    }
+
+    /// A point of the pose's own frame (x, y), in the frame it is given in.
+    pub fn apply_xy(&self, p: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        [
+            self.position[0] + (c * p[0] - s * p[1]),
+            self.position[1] + (s * p[0] + c * p[1]),
+        ]
+    }
+
+    /// A point of the pose's own frame, in the frame it is given in.
+    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        let [x, y] = self.apply_xy([p[0], p[1]]);
+        [x, y, self.position[2] + p[2]]
+    }
+
+    /// The pose at yaw `yaw` that takes the point `local` of its frame to
+    /// `world`: where a part held at `local` is when the holder is at `world`.
+    pub fn holding(local: [f64; 3], world: [f64; 3], yaw: f64) -> Pose {
+        let turned = Pose::turn(yaw).apply(local);
+        Pose {
+            position: [0, 1, 2].map(|k| world[k] - turned[k]),
+            yaw,
+        }
+    }
 }
 
 /// The stable workstation P0.
@@ -227,7 +263,24 @@ pub struct Task {
     pub description: Option<String>,
     /// The part this task places.
     pub part: PartId,
+    /// Where and how it places it: the task's one [`OpKind::Place`].
+    pub placement: Placement,
     pub ops: Vec<Op>,
+    pub span: Span,
+}
+
+/// The placement of a task's part.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Placement {
+    /// What the part rests on.
+    pub supports: Vec<Support>,
+    /// Its final pose.
+    pub at: Pose,
+    /// The direction it is inserted along.
+    pub along: Axis,
+    /// The last stretch slowly, with compliance.
+    pub compliance: bool,
+    /// The `place` operation.
     pub span: Span,
 }
 
@@ -250,12 +303,8 @@ pub enum OpKind {
         angle: f64,
         axis: Axis,
     },
-    Place {
-        supports: Vec<Support>,
-        at: Pose,
-        along: Axis,
-        compliance: bool,
-    },
+    /// The task's placement, in [`Task::placement`].
+    Place,
 }
 
 /// What a placed part rests on.

@@ -1,7 +1,9 @@
 //! The task rules: what the gripper holds, op by op, and what is placed on what.
 
 use super::error::SemaError;
-use super::model::{Axis, Op, OpKind, PartId, Pose, Robot, RobotKind, Support, Task};
+use super::model::{
+    Axis, Op, OpKind, PartId, Placement, Pose, Robot, RobotKind, Support, Task,
+};
 use super::units::{Kind, Units};
 use super::workcell::{point, pose};
 use crate::suggest;
@@ -112,7 +114,7 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
         let mut poisoned = false;
         let mut held: Option<Held> = None;
         // The taught index of the part this task places.
-        let mut placed_here: Option<(PartId, Span)> = None;
+        let mut placed_here: Option<(PartId, Placement)> = None;
         let mut ops = Vec::new();
         for op in &task.ops {
             let Some(part) = resolve_part(op.kind.part(), cx, errors) else {
@@ -223,8 +225,16 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                     compliance,
                     ..
                 } => {
-                    let at_si = pose(cx.units, at, errors);
-                    let supports = check_supports(part, supports, &state, &order, cx, errors);
+                    let placement = Placement {
+                        at: pose(cx.units, at, errors),
+                        supports: check_supports(part, supports, &state, &order, cx, errors),
+                        along: along.map_or(Axis::NEG_Z, |a| Axis {
+                            dim: a.dim,
+                            negative: a.negative,
+                        }),
+                        compliance: *compliance,
+                        span: op.span,
+                    };
                     match (state[part], held.as_ref().filter(|h| h.part == part)) {
                         (State::Placed { placed }, _) => errors.push(SemaError::PlacedTwice {
                             part: name.to_string(),
@@ -237,30 +247,22 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
                         }
                         (_, Some(h)) => {
                             check_upright(name, h, at, errors);
-                            check_yaw(name, "placed", h, at, at_si.yaw, errors);
-                            if let Some((_, first)) = placed_here {
+                            check_yaw(name, "placed", h, at, placement.at.yaw, errors);
+                            if let Some((_, first)) = &placed_here {
                                 errors.push(SemaError::TaskPlacesTwo {
                                     task: task.label.name.clone(),
                                     span: op.span,
-                                    first,
+                                    first: first.span,
                                 });
                             } else {
-                                placed_here = Some((PartId(order.len()), op.span));
+                                placed_here = Some((PartId(order.len()), placement));
                             }
                             state[part] = State::Placed { placed: op.span };
                             order.push(part);
                             held = None;
                         }
                     }
-                    OpKind::Place {
-                        supports,
-                        at: at_si,
-                        along: along.map_or(Axis::NEG_Z, |a| Axis {
-                            dim: a.dim,
-                            negative: a.negative,
-                        }),
-                        compliance: *compliance,
-                    }
+                    OpKind::Place
                 }
             };
             if errors.len() > op_errors || poisoned {
@@ -284,11 +286,12 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
         }
         // A task that places nothing has reported why: it ends holding the
         // part, or it never held one.
-        if let Some((part, _)) = placed_here {
+        if let Some((part, placement)) = placed_here {
             tasks.push(Task {
                 label: task.label.name.clone(),
                 description: task.description.as_ref().map(|d| d.value.clone()),
                 part,
+                placement,
                 ops,
                 span: task.span,
             });

@@ -60,6 +60,8 @@ pub enum KinError {
         at: String,
         #[help]
         help: String,
+        /// The collision as data, for tools (`asmc resequence` drops the move it names).
+        hit: super::collide::Collision,
     },
 
     #[error(

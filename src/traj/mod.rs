@@ -2,9 +2,12 @@
 //! rest to rest, all joints synchronized, time-optimal under the joints'
 //! limits; sampled at a controller rate.
 
+pub mod collide;
 pub mod error;
 pub mod lower;
 pub mod profile;
+pub mod solve;
+pub mod steps;
 
 pub use error::KinError;
 pub use lower::lower;
@@ -39,16 +42,16 @@ pub struct Segment {
     pub duration: f64,
     /// Whether the gripper is closed during the segment.
     pub closed: bool,
-    /// The task (AT) label, or `home` for the moves to and from home.
-    pub task: String,
-    /// The operation (ERATO) and step, e.g. `pick P1: descend`.
-    pub step: String,
+    /// The step it moves (its index in [`Trajectory::steps`]).
+    pub step: usize,
 }
 
-/// A compiled program.
+/// A compiled program: its motion steps and the segments that move them
+/// (a step of no motion has none).
 #[derive(Clone, Debug)]
 pub struct Trajectory {
     pub robot: Robot,
+    pub steps: Vec<steps::Step>,
     pub segments: Vec<Segment>,
 }
 
@@ -60,8 +63,12 @@ pub struct Sample {
     pub velocities: Vec<f64>,
     pub accelerations: Vec<f64>,
     pub closed: bool,
+    /// The task's label (`home` for the return home) and the step's, e.g.
+    /// `pick P1: descend`.
     pub task: String,
     pub step: String,
+    /// The segment it falls in (its index in [`Trajectory::segments`]).
+    pub segment: usize,
 }
 
 impl Trajectory {
@@ -69,13 +76,19 @@ impl Trajectory {
         self.segments.iter().map(|s| s.duration).sum()
     }
 
+    /// The step a segment moves.
+    pub fn step_of(&self, segment: &Segment) -> &steps::Step {
+        &self.steps[segment.step]
+    }
+
     /// The cycle time of each task, in order: `(label, seconds)`.
     pub fn task_times(&self) -> Vec<(String, f64)> {
         let mut out: Vec<(String, f64)> = Vec::new();
         for s in &self.segments {
+            let task = &self.step_of(s).task_label;
             match out.last_mut() {
-                Some((task, t)) if *task == s.task => *t += s.duration,
-                _ => out.push((s.task.clone(), s.duration)),
+                Some((label, t)) if label == task => *t += s.duration,
+                _ => out.push((task.clone(), s.duration)),
             }
         }
         out
@@ -219,6 +232,7 @@ impl Iterator for Samples<'_> {
             self.segment += 1;
         }
         let s = segments.get(self.segment)?;
+        let step = self.trajectory.step_of(s);
         let (positions, velocities, accelerations) =
             self.trajectory.state(self.segment, t - self.start);
         Some(Sample {
@@ -227,8 +241,9 @@ impl Iterator for Samples<'_> {
             velocities,
             accelerations,
             closed: s.closed,
-            task: s.task.clone(),
-            step: s.step.clone(),
+            task: step.task_label.clone(),
+            step: step.label.clone(),
+            segment: self.segment,
         })
     }
 }

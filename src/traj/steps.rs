@@ -1,0 +1,399 @@
+//! The motion steps of a program (thesis §4.4): what the robot will do, as
+//! tool poses, before any joint value is known.
+//!
+//! - `pick`: approach above the stock pose at the clearance height, descend,
+//!   grasp, lift;
+//! - `move`: through the taught via points (joint-interpolated; the last leg a
+//!   straight line with `linear`);
+//! - `rotate`: the wrist turns the part in place;
+//! - `place`: approach above the goal (or beside it, for side insertion),
+//!   descend, insert — the last 10 mm slowly `with compliance` —, release,
+//!   withdraw (side insertion), retreat;
+//! - then home.
+//!
+//! The clearance height is computed from the solids present at that moment
+//! (the table, the parts still in stock, the parts placed so far), so that a
+//! re-ordered program stays clear. Building the steps needs no kinematics:
+//! [`super::lower`] turns them into joint motion.
+
+use super::error::KinError;
+use crate::geom::Scene;
+use crate::kin::{self, Frame, ToolPose};
+use crate::sema::model::{Model, OpKind, PartId, Pose, Task};
+use crate::syntax::Span;
+use crate::syntax::ast::Dim;
+
+/// How far above the highest solid present the carried part (or the empty
+/// gripper) travels, m.
+pub const CLEARANCE: f64 = 0.02;
+/// How far from the goal a side insertion starts, m.
+pub const SIDE_APPROACH: f64 = 0.05;
+/// The last stretch of a compliant insertion, m.
+pub const COMPLIANT_STRETCH: f64 = 0.01;
+/// The speed of a compliant insertion, as a fraction of the joint limits.
+pub const COMPLIANT_SCALE: f64 = 0.25;
+
+/// What a step does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepKind {
+    /// To above (or beside) where the gripper works next, at the clearance height.
+    Approach,
+    /// Down to the part, or to where an insertion starts.
+    Descend,
+    /// The gripper closes.
+    Grasp,
+    /// Up from the stock to the clearance height.
+    Lift,
+    /// Through a taught via point.
+    Via,
+    /// To a `move`'s goal.
+    Transfer,
+    /// The wrist turns the part in place.
+    Rotate,
+    /// Into the goal along the insertion direction.
+    Insert,
+    /// The gripper opens.
+    Release,
+    /// Back out along the insertion direction (side insertion).
+    Withdraw,
+    /// Up from the placed part to the clearance height.
+    Retreat,
+    /// Back to the robot's home joint values.
+    Home,
+}
+
+impl StepKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            StepKind::Approach => "approach",
+            StepKind::Descend => "descend",
+            StepKind::Grasp => "grasp",
+            StepKind::Lift => "lift",
+            StepKind::Via => "via",
+            StepKind::Transfer => "transfer",
+            StepKind::Rotate => "rotate",
+            StepKind::Insert => "insert",
+            StepKind::Release => "release",
+            StepKind::Withdraw => "withdraw",
+            StepKind::Retreat => "retreat",
+            StepKind::Home => "home",
+        }
+    }
+}
+
+/// How the tool gets to a step's target.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PathKind {
+    /// Every joint along its own time-optimal profile, synchronized.
+    Joint,
+    /// The tool point along a straight line, the joints' limits scaled by `scale`.
+    Linear { scale: f64 },
+    /// Standing still for `seconds` (the gripper closing or opening).
+    Dwell { seconds: f64 },
+    /// A joint move to the robot's home joint values.
+    Home,
+}
+
+/// What the gripper does at a step, to which part.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GripperEvent {
+    /// It closes on the part: the part leaves its stock.
+    Close(PartId),
+    /// It opens: the part stays where it is placed.
+    Open(PartId),
+}
+
+/// One motion step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// The task (its index in the program) and the operation (its index in
+    /// the task) the step belongs to; `None` for the return home.
+    pub task: Option<usize>,
+    pub op: Option<usize>,
+    /// The operation's span (the program's for the return home).
+    pub span: Span,
+    pub kind: StepKind,
+    /// Where the tool frame ends the step.
+    pub target: Frame,
+    pub path: PathKind,
+    /// The part in the gripper during the step.
+    pub carried: Option<PartId>,
+    pub gripper: Option<GripperEvent>,
+    /// The task's label (`home` for the return home), as the trajectory files
+    /// name it.
+    pub task_label: String,
+    /// The step as the trajectory files name it: `pick P1: approach`.
+    pub label: String,
+}
+
+/// The steps of a program, up to the first operation that cannot be done.
+pub struct Steps {
+    pub steps: Vec<Step>,
+    /// Why the operation after the last step cannot be done, if one cannot.
+    pub failure: Option<KinError>,
+}
+
+/// The steps of a checked program whose scene is built.
+pub fn plan(model: &Model, scene: &Scene) -> Steps {
+    let stock_top: Vec<Option<f64>> = scene
+        .shapes
+        .iter()
+        .zip(&model.parts)
+        .map(|(s, p)| s.local.bounds().map(|b| b.max[2] + p.stock.position[2]))
+        .collect();
+    let mut b = Builder {
+        model,
+        scene,
+        top: stock_top,
+        tool: kin::tool_pose(&model.robot, &model.robot.home),
+        carried: None,
+        steps: Vec::new(),
+        task: None,
+        op: None,
+        span: model.program.span,
+        task_label: String::new(),
+    };
+    for (t, task) in model.program.tasks.iter().enumerate() {
+        b.task = Some(t);
+        b.task_label = task.label.clone();
+        for (o, op) in task.ops.iter().enumerate() {
+            b.op = Some(o);
+            b.span = op.span;
+            if let Err(failure) = b.operation(task, &op.kind) {
+                return Steps {
+                    steps: b.steps,
+                    failure: Some(failure),
+                };
+            }
+        }
+    }
+    b.task = None;
+    b.op = None;
+    b.span = model.program.span;
+    b.task_label = "home".into();
+    let home = kin::tool_pose(&model.robot, &model.robot.home);
+    b.push(StepKind::Home, home, PathKind::Home, "return home".into());
+    Steps {
+        steps: b.steps,
+        failure: None,
+    }
+}
+
+struct Builder<'a> {
+    model: &'a Model,
+    scene: &'a Scene,
+    /// The top of each part where it is now (in stock, or placed); `None`
+    /// while carried (or for an empty solid).
+    top: Vec<Option<f64>>,
+    /// Where the last step leaves the tool.
+    tool: ToolPose,
+    /// The part in the gripper and its yaw.
+    carried: Option<(usize, f64)>,
+    steps: Vec<Step>,
+    task: Option<usize>,
+    op: Option<usize>,
+    span: Span,
+    task_label: String,
+}
+
+impl Builder<'_> {
+    fn name(&self, part: usize) -> &str {
+        &self.model.parts[part].name
+    }
+
+    /// The tool pose that holds `part` at `pose`.
+    fn tool_for(&self, part: usize, pose: &Pose) -> ToolPose {
+        ToolPose {
+            position: self.scene.shapes[part].grasp_at(pose),
+            yaw: pose.yaw,
+        }
+    }
+
+    /// The height the tool travels at: above everything present, with the
+    /// carried part's full height below it.
+    fn travel_height(&self) -> f64 {
+        let top = self
+            .top
+            .iter()
+            .flatten()
+            .copied()
+            .chain(self.scene.table.bounds().map(|b| b.max[2]))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let hang = self
+            .carried
+            .map_or(0.0, |(p, _)| self.scene.shapes[p].grasp.hang);
+        top + hang + CLEARANCE
+    }
+
+    fn push(&mut self, kind: StepKind, target: ToolPose, path: PathKind, label: String) {
+        self.push_event(kind, target, path, label, None);
+    }
+
+    fn push_event(
+        &mut self,
+        kind: StepKind,
+        target: ToolPose,
+        path: PathKind,
+        label: String,
+        gripper: Option<GripperEvent>,
+    ) {
+        self.tool = target;
+        self.steps.push(Step {
+            task: self.task,
+            op: self.op,
+            span: self.span,
+            kind,
+            target: target.frame(),
+            path,
+            carried: self.carried.map(|(p, _)| PartId(p)),
+            gripper,
+            task_label: self.task_label.clone(),
+            label,
+        });
+    }
+
+    /// The steps of one operation, or why it cannot be done.
+    fn operation(&mut self, task: &Task, op: &OpKind) -> Result<(), KinError> {
+        let part = task.part.0;
+        let name = self.name(part).to_string();
+        let span = self.span;
+        let line = PathKind::Linear { scale: 1.0 };
+        match op {
+            OpKind::Pick => {
+                let stock = self.model.parts[part].stock;
+                let opening = self.model.gripper.opening.1;
+                let width = self.scene.shapes[part].grasp.width;
+                if width > opening + 1e-12 {
+                    return Err(KinError::TooWide {
+                        part: name,
+                        width: super::lower::mm(width),
+                        opening: super::lower::mm(opening),
+                        span,
+                    });
+                }
+                let grasp = self.tool_for(part, &stock);
+                let step = |s: &str| format!("pick {name}: {s}");
+                let high = self.travel_height().max(grasp.position[2]);
+                self.push(
+                    StepKind::Approach,
+                    lifted(grasp, high),
+                    PathKind::Joint,
+                    step("approach"),
+                );
+                self.push(StepKind::Descend, grasp, line, step("descend"));
+                self.top[part] = None;
+                self.carried = Some((part, stock.yaw));
+                let actuation = self.model.gripper.actuation;
+                self.push_event(
+                    StepKind::Grasp,
+                    grasp,
+                    PathKind::Dwell { seconds: actuation },
+                    step("grasp"),
+                    Some(GripperEvent::Close(PartId(part))),
+                );
+                let high = self.travel_height().max(grasp.position[2]);
+                self.push(StepKind::Lift, lifted(grasp, high), line, step("lift"));
+            }
+            OpKind::Move { via, to, linear } => {
+                let yaw = self.carried.map_or(to.yaw, |(_, y)| y);
+                let step = format!("move {name}");
+                for p in via {
+                    let tool = self.tool_for(part, &Pose { position: *p, yaw });
+                    self.push(StepKind::Via, tool, PathKind::Joint, format!("{step}: via"));
+                }
+                let tool = self.tool_for(part, to);
+                let path = if *linear { line } else { PathKind::Joint };
+                self.push(StepKind::Transfer, tool, path, step);
+            }
+            OpKind::Rotate { angle, axis } => {
+                if axis.dim != Dim::Z {
+                    return Err(KinError::Tilt {
+                        part: name,
+                        axis: axis.to_string(),
+                        span,
+                    });
+                }
+                let turn = if axis.negative { -angle } else { *angle };
+                if let Some((p, y)) = &mut self.carried
+                    && *p == part
+                {
+                    *y += turn;
+                }
+                let now = self.tool;
+                let turned = ToolPose {
+                    yaw: now.yaw + turn,
+                    ..now
+                };
+                self.push(
+                    StepKind::Rotate,
+                    turned,
+                    PathKind::Joint,
+                    format!("rotate {name}"),
+                );
+            }
+            OpKind::Place => {
+                let (at, along, compliance) = (
+                    task.placement.at,
+                    task.placement.along,
+                    task.placement.compliance,
+                );
+                if along.dim == Dim::Z && !along.negative {
+                    return Err(KinError::FromBelow { part: name, span });
+                }
+                let goal = self.tool_for(part, &at);
+                let step = |s: &str| format!("place {name}: {s}");
+                let scale = if compliance { COMPLIANT_SCALE } else { 1.0 };
+                let insert = PathKind::Linear { scale };
+                let back = along.vector().map(|v| -v);
+                let start = if along.dim == Dim::Z {
+                    goal
+                } else {
+                    ToolPose {
+                        position: [0, 1, 2].map(|k| goal.position[k] + back[k] * SIDE_APPROACH),
+                        ..goal
+                    }
+                };
+                let high = self.travel_height().max(start.position[2]);
+                self.push(
+                    StepKind::Approach,
+                    lifted(start, high),
+                    PathKind::Joint,
+                    step("approach"),
+                );
+                if along.dim == Dim::Z {
+                    if compliance {
+                        let stretch = lifted(goal, goal.position[2] + COMPLIANT_STRETCH);
+                        self.push(StepKind::Descend, stretch, line, step("descend"));
+                    }
+                } else {
+                    self.push(StepKind::Descend, start, line, step("descend"));
+                }
+                self.push(StepKind::Insert, goal, insert, step("insert"));
+                self.carried = None;
+                let actuation = self.model.gripper.actuation;
+                self.push_event(
+                    StepKind::Release,
+                    goal,
+                    PathKind::Dwell { seconds: actuation },
+                    step("release"),
+                    Some(GripperEvent::Open(PartId(part))),
+                );
+                self.top[part] = self.scene.parts[part].bounds().map(|b| b.max[2]);
+                if along.dim != Dim::Z {
+                    self.push(StepKind::Withdraw, start, line, step("withdraw"));
+                }
+                let now = self.tool;
+                let high = self.travel_height().max(now.position[2]);
+                self.push(StepKind::Retreat, lifted(now, high), line, step("retreat"));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn lifted(pose: ToolPose, z: f64) -> ToolPose {
+    ToolPose {
+        position: [pose.position[0], pose.position[1], z],
+        ..pose
+    }
+}
