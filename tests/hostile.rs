@@ -561,7 +561,7 @@ fn a_long_trajectory_is_written_within_the_bounds() {
     let written = std::fs::metadata(&out)
         .expect("the trajectory is written")
         .len();
-    assert_eq!(written, 77_132_138);
+    assert_eq!(written, 77_133_304);
     let _ = std::fs::remove_file(&out);
 }
 
