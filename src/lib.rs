@@ -63,7 +63,7 @@ pub fn check(file: &SourceFile) -> Checked {
 
 /// The checked model and scene of a file that must have a program; `purpose`
 /// says what the program is needed for, in the diagnostic when it is missing.
-fn checked_program(
+pub(crate) fn checked_program(
     file: &SourceFile,
     purpose: &str,
 ) -> Result<(sema::Model, geom::Scene, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
@@ -126,6 +126,23 @@ pub fn compile(
             diagnostics.extend(diagnostics::boxed(errors));
             Err(diagnostics)
         }
+    }
+}
+
+/// Check a source file and lay out its motion steps (tool poses, before any
+/// inverse kinematics). On failure, every diagnostic found.
+pub fn motion_steps(
+    file: &SourceFile,
+) -> Result<(sema::Model, Vec<traj::steps::Step>, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    let (model, scene, mut diagnostics) =
+        checked_program(file, "the motion steps are those of a `program`")?;
+    let planned = traj::steps::plan(&model, &scene);
+    match planned.failure {
+        Some(e) => {
+            diagnostics.push(Box::new(e));
+            Err(diagnostics)
+        }
+        None => Ok((model, planned.steps, diagnostics)),
     }
 }
 

@@ -96,6 +96,14 @@ enum Command {
         /// Add each joint's velocity and acceleration to the CSV.
         #[arg(long)]
         derivatives: bool,
+        /// What to write: the sampled joint trajectory, or the motion steps
+        /// (each operation's approach, descend, grasp, … as tool poses) that
+        /// it is computed from.
+        #[arg(long, value_enum, default_value = "trajectory")]
+        emit: Emit,
+        /// The form of `--emit steps`: a table for people, or JSON.
+        #[arg(long, value_enum, default_value = "human")]
+        format: Format,
     },
     /// Write every feasible alternative program, re-ordered, in the same language.
     ///
@@ -171,6 +179,14 @@ enum Dot {
 }
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Emit {
+    /// The joint trajectory, sampled (CSV, or ROS JSON for `-o FILE.json`).
+    Trajectory,
+    /// The motion steps, before any joint value.
+    Steps,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
 enum Format {
     /// Diagnostics drawn against the source, for people.
     Human,
@@ -235,8 +251,25 @@ fn run(command: Command) -> ExitCode {
         Command::Compile {
             file,
             output,
+            emit: Emit::Steps,
+            format,
+            ..
+        } => steps(&file, output.as_deref(), format),
+        Command::Compile {
+            format: Format::Json,
+            ..
+        } => {
+            say!(
+                "error: `--format json` is for `--emit steps`; a trajectory's format follows the output file's extension (`.csv` or `.json`)"
+            );
+            ExitCode::from(2)
+        }
+        Command::Compile {
+            file,
+            output,
             rate,
             derivatives,
+            ..
         } => compile(&file, output.as_deref(), rate, derivatives),
         Command::Plan {
             file,
@@ -582,6 +615,29 @@ fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> E
         trajectory.duration(),
     );
     ExitCode::SUCCESS
+}
+
+/// `asmc compile --emit steps`: the motion steps, on standard output or into a file.
+fn steps(path: &str, output: Option<&Path>, format: Format) -> ExitCode {
+    let (file, (model, steps)) = match load(path, Format::Human, |f| {
+        asmc::motion_steps(f).map(|(m, s, w)| ((m, s), w))
+    }) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let text = match format {
+        Format::Human => asmc::emit::steps::text(&model, &steps, &file),
+        Format::Json => asmc::emit::steps::json(&model, &steps, &file),
+    };
+    let write = |w: &mut dyn Write| w.write_all(text.as_bytes());
+    let written = match output {
+        Some(out) => asmc::io::write_atomic_with(out, write).map_err(unwritten),
+        None => to_stdout(write),
+    };
+    match written {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(code) => code,
+    }
 }
 
 /// What `asmc resequence` writes.

@@ -2,5 +2,6 @@
 
 pub mod gltf;
 pub mod render;
+pub mod steps;
 pub mod svg;
 pub mod trajectory;

@@ -98,7 +98,10 @@ impl Scene {
     /// A scene of already built solids, each its own frame (for tests and benchmarks).
     pub fn new(table: Stack, parts: Vec<Stack>) -> Scene {
         let at_origin = Pose::turn(0.0);
-        let shapes = parts.into_iter().map(|p| Shape::new(p, at_origin)).collect();
+        let shapes = parts
+            .into_iter()
+            .map(|p| Shape::new(p, at_origin))
+            .collect();
         Scene::of_shapes(table, shapes)
     }
 

@@ -7,7 +7,9 @@
 
 use crate::sema::model::{Joint, JointKind, Robot, RobotKind};
 use crate::syntax::ast::Dim;
-use nalgebra::{Isometry3, IsometryMatrix3, Matrix4, Rotation3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{
+    Isometry3, IsometryMatrix3, Matrix4, Rotation3, Translation3, UnitQuaternion, Vector3,
+};
 use std::f64::consts::{PI, TAU};
 
 /// Where the tool is: the grasp point (m) and the gripper's yaw (rad).

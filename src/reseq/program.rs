@@ -4,7 +4,8 @@
 use crate::diagnostics::{BoxedDiagnostic, SourceFile};
 use crate::plan::Plan;
 use crate::syntax::ast::{Comment, File, Item, OpKind, Span};
-use crate::syntax::{parse, print, printer};
+use crate::syntax::{print, printer};
+use crate::traj::KinError;
 
 /// One re-programmed program.
 #[derive(Clone, Debug)]
@@ -24,16 +25,24 @@ pub struct Failure {
 }
 
 /// The taught program with its tasks in `order` (taught indices), checked and
-/// compiled; `number` is its sequence number, for the header.
+/// compiled; `number` is its sequence number, for the header. A taught `move`
+/// whose path collides in this order is dropped (the collision names its task
+/// and operation) and the program compiled again.
 pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result<Program, Failure> {
     let mut file = reordered(ast, order);
     let mut dropped = Vec::new();
     loop {
         let text = print(&file);
         let source = SourceFile::new(format!("sequence {number}"), text.clone());
-        match crate::compile(&source) {
-            Ok((_, trajectory, _)) => {
-                let cycle = trajectory.duration();
+        let failure = |diagnostics| Failure {
+            text: text.clone(),
+            diagnostics,
+        };
+        let (model, scene, mut diagnostics) =
+            crate::checked_program(&source, "a re-programmed sequence").map_err(failure)?;
+        match crate::traj::lower(&model, &scene) {
+            Ok(compiled) => {
+                let cycle = compiled.trajectory.duration();
                 let header = header(plan, order, number, cycle, &dropped);
                 let mut with_header = file.clone();
                 prepend_comments(&mut with_header, header);
@@ -43,24 +52,21 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
                     dropped,
                 });
             }
-            Err(diagnostics) => {
+            Err(errors) => {
                 // A collision on a taught move: drop the move, say so, retry.
-                let failure = |diagnostics| Failure {
-                    text: text.clone(),
-                    diagnostics,
-                };
-                let Some((offset, note)) = colliding_move(&diagnostics) else {
-                    return Err(failure(diagnostics));
-                };
-                let located = parse(&text)
-                    .ok()
-                    .and_then(|reparsed| locate(&reparsed, offset));
-                let Some(removed) =
-                    located.and_then(|(task, op)| remove_op(&mut file, task, op, &note))
-                else {
-                    return Err(failure(diagnostics));
-                };
-                dropped.push(removed);
+                let removed = errors.iter().find_map(|e| match e {
+                    KinError::Collision { hit, .. } => {
+                        remove_move(&mut file, hit.task, hit.op, &e.to_string())
+                    }
+                    _ => None,
+                });
+                match removed {
+                    Some(removed) => dropped.push(removed),
+                    None => {
+                        diagnostics.extend(crate::diagnostics::boxed(errors));
+                        return Err(failure(diagnostics));
+                    }
+                }
             }
         }
     }
@@ -128,34 +134,9 @@ fn prepend_comments(file: &mut File, lines: Vec<String>) {
     );
 }
 
-/// The offset of the operation a collision was found in, and a note.
-fn colliding_move(diagnostics: &[BoxedDiagnostic]) -> Option<(usize, String)> {
-    diagnostics.iter().find_map(|d| {
-        let code = d.code()?.to_string();
-        if code != "asmc::E0304" {
-            return None;
-        }
-        let label = d.labels()?.next()?;
-        Some((label.offset(), d.to_string()))
-    })
-}
-
-/// The task and operation indices of the operation containing `offset`.
-fn locate(file: &File, offset: usize) -> Option<(usize, usize)> {
-    file.items.iter().find_map(|item| match item {
-        Item::Program(p) => p.tasks.iter().enumerate().find_map(|(t, task)| {
-            task.ops
-                .iter()
-                .position(|op| (op.span.start as usize..op.span.end as usize).contains(&offset))
-                .map(|o| (t, o))
-        }),
-        _ => None,
-    })
-}
-
 /// Remove a `move` (only a move may go: the other operations are the task),
 /// leaving a comment in its place; the removed operation's text.
-fn remove_op(file: &mut File, task: usize, op: usize, note: &str) -> Option<String> {
+fn remove_move(file: &mut File, task: usize, op: usize, note: &str) -> Option<String> {
     for item in &mut file.items {
         if let Item::Program(p) = item {
             let t = p.tasks.get_mut(task)?;

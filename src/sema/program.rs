@@ -1,9 +1,7 @@
 //! The task rules: what the gripper holds, op by op, and what is placed on what.
 
 use super::error::SemaError;
-use super::model::{
-    Axis, Op, OpKind, PartId, Placement, Pose, Robot, RobotKind, Support, Task,
-};
+use super::model::{Axis, Op, OpKind, PartId, Placement, Pose, Robot, RobotKind, Support, Task};
 use super::units::{Kind, Units};
 use super::workcell::{point, pose};
 use crate::suggest;

@@ -32,11 +32,7 @@ pub struct Collision {
 }
 
 /// The first collision along the segments, in time order, if any.
-pub fn first_collision(
-    model: &Model,
-    scene: &Scene,
-    trajectory: &Trajectory,
-) -> Option<Collision> {
+pub fn first_collision(model: &Model, scene: &Scene, trajectory: &Trajectory) -> Option<Collision> {
     let mut c = Checker {
         scene,
         pieces: scene.shapes.iter().map(|s| Pieces::new(&s.local)).collect(),

@@ -128,7 +128,12 @@ impl Solver<'_> {
     }
 
     /// Joint values for a tool pose, the solution nearest `near`, or a diagnostic.
-    fn solve(&mut self, target: &ToolPose, near: &[f64], step: &Step) -> Result<Vec<f64>, KinError> {
+    fn solve(
+        &mut self,
+        target: &ToolPose,
+        near: &[f64],
+        step: &Step,
+    ) -> Result<Vec<f64>, KinError> {
         let robot = self.robot;
         let span = step.span;
         match kin::inverse(robot, target, near) {

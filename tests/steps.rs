@@ -1,0 +1,269 @@
+//! The motion-step IR and the passes of lowering, each alone: the steps of
+//! the five examples pinned (`asmc compile --emit steps`, text and JSON),
+//! their shape, the steps without kinematics, collisions as data, and a
+//! colliding taught `move` dropped by resequencing from that data.
+
+use asmc::diagnostics::SourceFile;
+use asmc::sema::model::PartId;
+use asmc::traj::KinError;
+use asmc::traj::collide::Obstacle;
+use asmc::traj::steps::{GripperEvent, PathKind, StepKind};
+
+const EXAMPLES: [&str; 5] = ["sample4", "random8", "best7", "worst7", "pendulum"];
+
+fn example(name: &str) -> SourceFile {
+    let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
+    SourceFile::new(
+        format!("examples/{name}.asm"),
+        std::fs::read_to_string(&path).expect("readable"),
+    )
+}
+
+fn pinned(name: &str, actual: &str) {
+    let path = format!("{}/tests/golden/steps/{name}", env!("CARGO_MANIFEST_DIR"));
+    if std::env::var_os("ASMC_BLESS").is_some() {
+        std::fs::create_dir_all(format!("{}/tests/golden/steps", env!("CARGO_MANIFEST_DIR")))
+            .expect("bless");
+        std::fs::write(&path, actual).expect("bless");
+    }
+    let expected = std::fs::read_to_string(&path).expect("the golden (ASMC_BLESS=1 writes it)");
+    for (i, (a, b)) in actual.lines().zip(expected.lines()).enumerate() {
+        assert_eq!(a, b, "line {} of tests/golden/steps/{name}", i + 1);
+    }
+    assert_eq!(actual.lines().count(), expected.lines().count(), "{name}");
+}
+
+#[test]
+fn the_steps_of_the_five_examples_are_pinned() {
+    for name in EXAMPLES {
+        let file = example(name);
+        let (model, steps, warnings) = asmc::motion_steps(&file).expect("the examples check");
+        assert!(warnings.is_empty());
+        pinned(
+            &format!("{name}.txt"),
+            &asmc::emit::steps::text(&model, &steps, &file),
+        );
+        pinned(
+            &format!("{name}.json"),
+            &asmc::emit::steps::json(&model, &steps, &file),
+        );
+    }
+}
+
+#[test]
+fn sample4_has_39_steps_each_task_picking_and_placing_its_part() {
+    let (model, steps, _) = asmc::motion_steps(&example("sample4")).expect("checks");
+    // 4 tasks of pick (4 steps), move (1), place (4 or 5), and the return home.
+    assert_eq!(steps.len(), 39);
+    let kinds: Vec<StepKind> = steps
+        .iter()
+        .filter(|s| s.task == Some(0))
+        .map(|s| s.kind)
+        .collect();
+    use StepKind::*;
+    assert_eq!(
+        kinds,
+        [
+            Approach, Descend, Grasp, Lift, Transfer, Approach, Descend, Insert, Release, Retreat
+        ]
+    );
+    // The gripper closes on each part once and lets it go once, in its own
+    // task; the part is carried from the grasp to the insertion.
+    for (t, task) in model.program.tasks.iter().enumerate() {
+        let mine: Vec<_> = steps.iter().filter(|s| s.task == Some(t)).collect();
+        let events: Vec<GripperEvent> = mine.iter().filter_map(|s| s.gripper).collect();
+        assert_eq!(
+            events,
+            [
+                GripperEvent::Close(task.part),
+                GripperEvent::Open(task.part)
+            ]
+        );
+        let carried: Vec<StepKind> = mine
+            .iter()
+            .filter(|s| s.carried == Some(task.part))
+            .map(|s| s.kind)
+            .collect();
+        assert_eq!(carried.first(), Some(&Grasp));
+        assert_eq!(carried.last(), Some(&Insert));
+        assert!(
+            mine.iter()
+                .all(|s| s.carried.is_none_or(|p| p == task.part))
+        );
+    }
+    let home = steps.last().expect("steps");
+    assert_eq!(
+        (home.kind, home.path, home.task),
+        (Home, PathKind::Home, None)
+    );
+}
+
+#[test]
+fn every_segment_of_a_compiled_program_moves_one_step_in_order() {
+    for name in EXAMPLES {
+        let (_, trajectory, _) = asmc::compile(&example(name)).expect("compiles");
+        let moved: Vec<usize> = trajectory.segments.iter().map(|s| s.step).collect();
+        assert!(moved.windows(2).all(|w| w[0] < w[1]), "{name}");
+        assert!(moved.iter().all(|&i| i < trajectory.steps.len()), "{name}");
+        // A step without a segment is a straight line of no length.
+        for (i, step) in trajectory.steps.iter().enumerate() {
+            if !moved.contains(&i) {
+                assert!(
+                    matches!(step.path, PathKind::Linear { .. }),
+                    "{name} step {i}"
+                );
+            }
+        }
+    }
+}
+
+/// sample4 with an arm that reaches out 320 mm at most.
+fn out_of_reach() -> SourceFile {
+    let text = example("sample4").text.replace(
+        "joint a2 prismatic x range 100..700",
+        "joint a2 prismatic x range 100..320",
+    );
+    SourceFile::new("short.asm", text)
+}
+
+#[test]
+fn the_steps_need_no_kinematics() {
+    let file = out_of_reach();
+    assert_ne!(file.text, example("sample4").text, "the edit applies");
+    // The steps are laid out as for the real arm, 39 of them …
+    let (_, steps, _) = asmc::motion_steps(&file).expect("the steps need no inverse kinematics");
+    let (_, full, _) = asmc::motion_steps(&example("sample4")).expect("checks");
+    assert_eq!(steps.len(), 39);
+    assert_eq!(steps, full);
+    // … and the inverse kinematics then refuses the first pick, 425 mm out.
+    let errors = asmc::compile(&file).err().expect("out of reach");
+    assert_eq!(
+        errors[0].code().map(|c| c.to_string()).as_deref(),
+        Some("asmc::E0302")
+    );
+}
+
+#[test]
+fn a_collision_is_data_naming_its_task_operation_and_obstacle() {
+    let path = format!(
+        "{}/tests/ui/kin/collision_on_the_way.asm",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).expect("the golden input");
+    let file = SourceFile::new("collision.asm", text);
+    let checked = asmc::check(&file);
+    let (model, scene) = (
+        checked.model.expect("checks"),
+        checked.scene.expect("scene"),
+    );
+    let errors = asmc::traj::lower(&model, &scene).err().expect("collides");
+    let [KinError::Collision { hit, .. }] = errors.as_slice() else {
+        panic!("one collision: {errors:?}");
+    };
+    // AT2's second operation, the `move` (its via step), meets P1.
+    assert_eq!((hit.task, hit.op), (1, 1));
+    assert_eq!(hit.carried, PartId(1));
+    assert_eq!(hit.other, Obstacle::Part(PartId(0)));
+    let (_, steps, _) = asmc::motion_steps(&file).expect("steps");
+    assert_eq!(steps[hit.step].kind, StepKind::Via);
+}
+
+/// Two independent parts; P2's taught `move` passes through where P1 ends.
+/// Taught (P2 first) it is clear; in the order P1, P2 it collides.
+const DETOUR: &str = r#"units mm deg
+
+part P1 = box(40, 40, 20)
+part P2 = box(40, 40, 10)
+
+workcell Cell {
+  table Table = box(1600, 1600, 20) @ translate(-800, -800, -20)
+  robot Arm cylindrical {
+    d1 600
+    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
+    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
+    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
+    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
+  }
+  gripper Grip opening 0..130 actuation 0.2 s
+  stock P1 at (-300, 300, 0)
+  stock P2 at (-200, 300, 0)
+  home theta1 0, a2 300, d3 0, roll 0
+}
+
+program Detour on Cell {
+  AT1 "P2 beside" {
+    pick P2
+    move P2 via (255, -15, 5) to (350, 150, 100)
+    place P2 on Table at (350, 150, 0)
+  }
+
+  AT2 "P1 in the way" {
+    pick P1
+    place P1 on Table at (250, -20, 0)
+  }
+}
+"#;
+
+#[test]
+fn resequencing_drops_the_colliding_move_from_the_collision_data() {
+    let file = SourceFile::new("detour.asm", DETOUR);
+    let ast = asmc::syntax::parse(DETOUR).expect("parses");
+    let (_, plan, _) = asmc::plan(&file).expect("plans");
+    assert_eq!(
+        plan.sequence_count().map(|c| c.to_string()).as_deref(),
+        Some("2")
+    );
+    let taught = asmc::reseq::program(&ast, &plan, &[0, 1], "1")
+        .ok()
+        .expect("clear");
+    assert!(taught.dropped.is_empty());
+    let swapped = asmc::reseq::program(&ast, &plan, &[1, 0], "2")
+        .ok()
+        .expect("compiles once the move is dropped");
+    assert_eq!(
+        swapped.dropped,
+        ["move P2 via (255, -15, 5) to (350, 150, 100)"]
+    );
+    assert!(
+        swapped
+            .text
+            .contains("// asmc: removed `move P2 via (255, -15, 5) to (350, 150, 100)`: `P2` hits `P1` during `move P2: via`"),
+        "{}",
+        swapped.text
+    );
+    // What is written checks and compiles as it stands.
+    asmc::compile(&SourceFile::new("seq-2.asm", swapped.text)).expect("compiles");
+}
+
+#[test]
+fn compile_emit_steps_prints_the_table_and_refuses_json_for_a_trajectory() {
+    let asmc = env!("CARGO_BIN_EXE_asmc");
+    let run = |args: &[&str]| {
+        std::process::Command::new(asmc)
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("runs")
+    };
+    let out = run(&["compile", "examples/sample4.asm", "--emit", "steps"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).expect("UTF-8");
+    assert!(
+        text.starts_with("Sample on Cell: 39 motion steps\n"),
+        "{text}"
+    );
+    let out = run(&[
+        "compile",
+        "examples/sample4.asm",
+        "--emit",
+        "steps",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(json["steps"].as_array().map(Vec::len), Some(39));
+    // A trajectory's format is its file's: `--format json` alone is a usage error.
+    let out = run(&["compile", "examples/sample4.asm", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(2));
+}
