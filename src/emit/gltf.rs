@@ -8,9 +8,9 @@
 //! its final pose. Units are metres, z up (glTF's y up is reached by one
 //! rotation at the root).
 
-use crate::geom::{Scene, Stack};
+use crate::geom::{Scene, Shape, Stack};
 use crate::kin;
-use crate::sema::model::{Model, PartId, RobotKind};
+use crate::sema::model::{Model, Part, PartId, RobotKind};
 use crate::traj::Trajectory;
 use serde_json::{Value, json};
 
@@ -110,9 +110,9 @@ fn stack_mesh(stack: &Stack) -> (Vec<f32>, Vec<u32>) {
 }
 
 /// A box `[0, x] × [−y/2, y/2] × [−z/2, z/2]` (a link along x).
-fn bar(x: f64, y: f64, z: f64) -> (Vec<f32>, Vec<u32>) {
+fn bar(x: f64, y: f64, z: f64) -> Stack {
     let region = crate::geom::Region::rectangle(x, y).translated(0.0, -y / 2.0);
-    stack_mesh(&Stack::prism(region, -z / 2.0, z / 2.0))
+    Stack::prism(region, -z / 2.0, z / 2.0)
 }
 
 fn yaw_quaternion(yaw: f64) -> [f32; 4] {
@@ -120,125 +120,190 @@ fn yaw_quaternion(yaw: f64) -> [f32; 4] {
     [0.0, 0.0, h.sin() as f32, h.cos() as f32]
 }
 
-/// The scene, sampled at `rate` Hz: a complete `.glb` file.
-pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> Vec<u8> {
-    let mut b = Builder::default();
-    let palette = [
-        [0.27, 0.51, 0.71],
-        [0.87, 0.49, 0.20],
-        [0.33, 0.66, 0.41],
-        [0.60, 0.45, 0.70],
-        [0.80, 0.37, 0.37],
-        [0.35, 0.70, 0.75],
-        [0.85, 0.75, 0.30],
-        [0.55, 0.55, 0.55],
-    ];
-    let mut materials: Vec<Value> = palette
+/// The parts' colours, in turn.
+const PALETTE: [[f64; 3]; 8] = [
+    [0.27, 0.51, 0.71],
+    [0.87, 0.49, 0.20],
+    [0.33, 0.66, 0.41],
+    [0.60, 0.45, 0.70],
+    [0.80, 0.37, 0.37],
+    [0.35, 0.70, 0.75],
+    [0.85, 0.75, 0.30],
+    [0.55, 0.55, 0.55],
+];
+/// The materials after the palette's.
+const TABLE_MATERIAL: usize = PALETTE.len();
+const ROBOT_MATERIAL: usize = PALETTE.len() + 1;
+
+fn materials() -> Vec<Value> {
+    let mut materials: Vec<Value> = PALETTE
         .iter()
         .map(|c| json!({"pbrMetallicRoughness": {"baseColorFactor": [c[0], c[1], c[2], 1.0], "metallicFactor": 0.1, "roughnessFactor": 0.7}}))
         .collect();
     materials.push(json!({"name": "table", "pbrMetallicRoughness": {"baseColorFactor": [0.85, 0.85, 0.82, 1.0], "metallicFactor": 0.0}}));
     materials.push(json!({"name": "robot", "pbrMetallicRoughness": {"baseColorFactor": [0.25, 0.25, 0.28, 1.0], "metallicFactor": 0.6}}));
-    let (table_material, robot_material) = (palette.len(), palette.len() + 1);
+    materials
+}
 
-    let mut meshes = Vec::new();
-    let mut nodes: Vec<Value> = Vec::new();
-    let (tp, ti) = stack_mesh(&scene.table);
-    meshes.push(b.mesh(&tp, &ti, table_material));
-    nodes.push(json!({"name": model.table.name, "mesh": 0}));
+/// The scene as it is built: the buffer, meshes and nodes, and the
+/// animation's samplers and channels over one input of sample times.
+struct Animated {
+    b: Builder,
+    meshes: Vec<Value>,
+    nodes: Vec<Value>,
+    samplers: Vec<Value>,
+    channels: Vec<Value>,
+    /// The accessor of the sample times.
+    input: usize,
+}
 
-    // The samples and, at each, the tool pose and the part in the gripper.
-    let samples = trajectory.sample(trajectory.picture_rate(rate));
-    let times: Vec<f32> = samples.iter().map(|s| s.time as f32).collect();
-    let tools: Vec<kin::ToolPose> = samples
-        .iter()
-        .map(|s| kin::tool_pose(&model.robot, &s.positions))
-        .collect();
+impl Animated {
+    fn mesh(&mut self, stack: &Stack, material: usize) -> usize {
+        let (p, i) = stack_mesh(stack);
+        self.meshes.push(self.b.mesh(&p, &i, material));
+        self.meshes.len() - 1
+    }
 
-    let mut channels = Vec::new();
-    let mut samplers = Vec::new();
-    let input = b.floats(&times, "SCALAR", 1, None);
-    let mut animate = |b: &mut Builder,
-                       node: usize,
-                       translation: Vec<f32>,
-                       rotation: Option<Vec<f32>>,
-                       scale: Option<Vec<f32>>| {
+    fn node(&mut self, node: Value) -> usize {
+        self.nodes.push(node);
+        self.nodes.len() - 1
+    }
+
+    /// Key frames of `node` at every sample: its translation, and its
+    /// rotation and scale where given.
+    fn animate(
+        &mut self,
+        node: usize,
+        translation: Vec<f32>,
+        rotation: Option<Vec<f32>>,
+        scale: Option<Vec<f32>>,
+    ) {
         for (path, data, kind, width) in [
             ("translation", Some(translation), "VEC3", 3),
             ("rotation", rotation, "VEC4", 4),
             ("scale", scale, "VEC3", 3),
         ] {
             let Some(data) = data else { continue };
-            let output = b.floats(&data, kind, width, None);
-            samplers.push(json!({"input": input, "output": output, "interpolation": "LINEAR"}));
-            channels.push(
-                json!({"sampler": samplers.len() - 1, "target": {"node": node, "path": path}}),
+            let output = self.b.floats(&data, kind, width, None);
+            self.samplers
+                .push(json!({"input": self.input, "output": output, "interpolation": "LINEAR"}));
+            self.channels.push(
+                json!({"sampler": self.samplers.len() - 1, "target": {"node": node, "path": path}}),
             );
         }
-    };
-
-    for (k, (part, shape)) in model.parts.iter().zip(&scene.shapes).enumerate() {
-        let (p, i) = stack_mesh(&shape.local);
-        meshes.push(b.mesh(&p, &i, k % palette.len()));
-        // Where the part is at each sample: in stock until its task (task k)
-        // grasps it, in the gripper, then in its final pose.
-        let mut released = false;
-        let mut translation = Vec::with_capacity(samples.len() * 3);
-        let mut rotation = Vec::with_capacity(samples.len() * 4);
-        for (s, tool) in samples.iter().zip(&tools) {
-            let step = trajectory.step_of(&trajectory.segments[s.segment]);
-            let pose = if step.carried == Some(PartId(k)) {
-                released = true;
-                shape.held_at(tool.position, tool.yaw)
-            } else if released || step.task.is_none_or(|t| t > k) {
-                shape.final_pose
-            } else {
-                part.stock
-            };
-            translation.extend(pose.position.map(|v| v as f32));
-            rotation.extend(yaw_quaternion(pose.yaw));
-        }
-        nodes.push(json!({"name": part.name, "mesh": meshes.len() - 1}));
-        animate(&mut b, nodes.len() - 1, translation, Some(rotation), None);
     }
+}
 
-    // The robot's links.
-    let base = model.robot.base;
+/// The scene, sampled at `rate` Hz: a complete `.glb` file.
+pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> Vec<u8> {
+    let mut b = Builder::default();
+    let (tp, ti) = stack_mesh(&scene.table);
+    let table = b.mesh(&tp, &ti, TABLE_MATERIAL);
+    // The samples and, at each, the tool pose.
+    let samples = trajectory.sample(trajectory.picture_rate(rate));
+    let times: Vec<f32> = samples.iter().map(|s| s.time as f32).collect();
+    let tools: Vec<kin::ToolPose> = samples
+        .iter()
+        .map(|s| kin::tool_pose(&model.robot, &s.positions))
+        .collect();
+    let input = b.floats(&times, "SCALAR", 1, None);
+    let mut a = Animated {
+        b,
+        meshes: vec![table],
+        nodes: vec![json!({"name": model.table.name, "mesh": 0})],
+        samplers: Vec::new(),
+        channels: Vec::new(),
+        input,
+    };
+    for (k, (part, shape)) in model.parts.iter().zip(&scene.shapes).enumerate() {
+        let mesh = a.mesh(&shape.local, k % PALETTE.len());
+        let (translation, rotation) = part_track(trajectory, &samples, &tools, k, shape, part);
+        let node = a.node(json!({"name": part.name, "mesh": mesh}));
+        a.animate(node, translation, Some(rotation), None);
+    }
     if let RobotKind::Cylindrical { d1 } = model.robot.kind {
-        let (cp, ci) = stack_mesh(&Stack::prism(
+        cylindrical_links(&mut a, model, &samples, d1);
+    }
+    wrist(&mut a, model, &samples, &tools);
+    document(a, model)
+}
+
+/// Where part `k` is at each sample (translations and rotations): in stock
+/// until its task (task k) grasps it, in the gripper, then in its final pose.
+fn part_track(
+    trajectory: &Trajectory,
+    samples: &[crate::traj::Sample],
+    tools: &[kin::ToolPose],
+    k: usize,
+    shape: &Shape,
+    part: &Part,
+) -> (Vec<f32>, Vec<f32>) {
+    let mut released = false;
+    let mut translation = Vec::with_capacity(samples.len() * 3);
+    let mut rotation = Vec::with_capacity(samples.len() * 4);
+    for (s, tool) in samples.iter().zip(tools) {
+        let step = trajectory.step_of(&trajectory.segments[s.segment]);
+        let pose = if step.carried == Some(PartId(k)) {
+            released = true;
+            shape.held_at(tool.position, tool.yaw)
+        } else if released || step.task.is_none_or(|t| t > k) {
+            shape.final_pose
+        } else {
+            part.stock
+        };
+        translation.extend(pose.position.map(|v| v as f32));
+        rotation.extend(yaw_quaternion(pose.yaw));
+    }
+    (translation, rotation)
+}
+
+/// The cylindrical robot's column, and its arm turning by θ1 and stretching to a2.
+fn cylindrical_links(a: &mut Animated, model: &Model, samples: &[crate::traj::Sample], d1: f64) {
+    let base = model.robot.base;
+    let column = a.mesh(
+        &Stack::prism(
             crate::geom::Region::rectangle(0.08, 0.08).translated(-0.04, -0.04),
             0.0,
             d1 + 0.05,
-        ));
-        meshes.push(b.mesh(&cp, &ci, robot_material));
-        nodes.push(json!({"name": "column", "mesh": meshes.len() - 1,
-            "translation": base.position.map(|v| v as f32), "rotation": yaw_quaternion(base.yaw)}));
-        // The arm: a unit bar along x, turned by θ1, stretched to a2, at the height d1 − d3 … of the carriage.
-        let (ap, ai) = bar(1.0, 0.04, 0.04);
-        meshes.push(b.mesh(&ap, &ai, robot_material));
-        nodes.push(json!({"name": "arm", "mesh": meshes.len() - 1}));
-        let (mut t, mut r, mut sc) = (Vec::new(), Vec::new(), Vec::new());
-        for s in &samples {
-            t.extend([
-                base.position[0] as f32,
-                base.position[1] as f32,
-                (base.position[2] + d1) as f32,
-            ]);
-            r.extend(yaw_quaternion(base.yaw + s.positions[0]));
-            sc.extend([s.positions[1].max(1e-3) as f32, 1.0, 1.0]);
-        }
-        animate(&mut b, nodes.len() - 1, t, Some(r), Some(sc));
-    }
-    // The wrist: a rod from the tool point up by d3 (or a short stub).
-    let (wp, wi) = stack_mesh(&Stack::prism(
-        crate::geom::Region::rectangle(0.02, 0.02).translated(-0.01, -0.01),
-        0.0,
-        1.0,
-    ));
-    meshes.push(b.mesh(&wp, &wi, robot_material));
-    nodes.push(json!({"name": "wrist", "mesh": meshes.len() - 1}));
+        ),
+        ROBOT_MATERIAL,
+    );
+    a.node(json!({"name": "column", "mesh": column,
+        "translation": base.position.map(|v| v as f32), "rotation": yaw_quaternion(base.yaw)}));
+    // The arm: a unit bar along x, turned by θ1, stretched to a2, at the height d1 of the carriage.
+    let mesh = a.mesh(&bar(1.0, 0.04, 0.04), ROBOT_MATERIAL);
+    let arm = a.node(json!({"name": "arm", "mesh": mesh}));
     let (mut t, mut r, mut sc) = (Vec::new(), Vec::new(), Vec::new());
-    for (s, tool) in samples.iter().zip(&tools) {
+    for s in samples {
+        t.extend([
+            base.position[0] as f32,
+            base.position[1] as f32,
+            (base.position[2] + d1) as f32,
+        ]);
+        r.extend(yaw_quaternion(base.yaw + s.positions[0]));
+        sc.extend([s.positions[1].max(1e-3) as f32, 1.0, 1.0]);
+    }
+    a.animate(arm, t, Some(r), Some(sc));
+}
+
+/// The wrist: a rod from the tool point up by d3 (or a short stub).
+fn wrist(
+    a: &mut Animated,
+    model: &Model,
+    samples: &[crate::traj::Sample],
+    tools: &[kin::ToolPose],
+) {
+    let mesh = a.mesh(
+        &Stack::prism(
+            crate::geom::Region::rectangle(0.02, 0.02).translated(-0.01, -0.01),
+            0.0,
+            1.0,
+        ),
+        ROBOT_MATERIAL,
+    );
+    let node = a.node(json!({"name": "wrist", "mesh": mesh}));
+    let (mut t, mut r, mut sc) = (Vec::new(), Vec::new(), Vec::new());
+    for (s, tool) in samples.iter().zip(tools) {
         t.extend(tool.position.map(|v| v as f32));
         r.extend(yaw_quaternion(tool.yaw));
         let length = match model.robot.kind {
@@ -247,28 +312,30 @@ pub fn glb(model: &Model, scene: &Scene, trajectory: &Trajectory, rate: f64) -> 
         };
         sc.extend([1.0, 1.0, length as f32]);
     }
-    animate(&mut b, nodes.len() - 1, t, Some(r), Some(sc));
+    a.animate(node, t, Some(r), Some(sc));
+}
 
-    let children: Vec<usize> = (0..nodes.len()).collect();
-    // glTF is y up: the world's z up is reached by −90° about x at the root.
+/// The glTF document of the scene, under a root node that turns z up to
+/// glTF's y up, packed as GLB.
+fn document(mut a: Animated, model: &Model) -> Vec<u8> {
+    let children: Vec<usize> = (0..a.nodes.len()).collect();
     let s = std::f64::consts::FRAC_1_SQRT_2 as f32;
-    nodes.push(
+    let root = a.node(
         json!({"name": model.program.name, "children": children, "rotation": [-s, 0.0, 0.0, s]}),
     );
-    let root = nodes.len() - 1;
     let document = json!({
         "asset": {"version": "2.0", "generator": concat!("asmc ", env!("CARGO_PKG_VERSION"))},
         "scene": 0,
         "scenes": [{"name": model.program.name, "nodes": [root]}],
-        "nodes": nodes,
-        "meshes": meshes,
-        "materials": materials,
-        "animations": [{"name": "program", "samplers": samplers, "channels": channels}],
-        "buffers": [{"byteLength": b.bin.len()}],
-        "bufferViews": b.views,
-        "accessors": b.accessors,
+        "nodes": a.nodes,
+        "meshes": a.meshes,
+        "materials": materials(),
+        "animations": [{"name": "program", "samplers": a.samplers, "channels": a.channels}],
+        "buffers": [{"byteLength": a.b.bin.len()}],
+        "bufferViews": a.b.views,
+        "accessors": a.b.accessors,
     });
-    pack(&document, b.bin)
+    pack(&document, a.b.bin)
 }
 
 /// The GLB container: header, JSON chunk, BIN chunk, each 4-byte aligned.

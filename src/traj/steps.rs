@@ -19,7 +19,7 @@
 use super::error::KinError;
 use crate::geom::Scene;
 use crate::kin::{self, Frame, ToolPose};
-use crate::sema::model::{Model, OpKind, PartId, Pose, Task};
+use crate::sema::model::{Axis, Model, OpKind, PartId, Placement, Pose, Task};
 use crate::syntax::Span;
 use crate::syntax::ast::Dim;
 
@@ -255,141 +255,156 @@ impl Builder<'_> {
     /// The steps of one operation, or why it cannot be done.
     fn operation(&mut self, task: &Task, op: &OpKind) -> Result<(), KinError> {
         let part = task.part.0;
-        let name = self.name(part).to_string();
-        let span = self.span;
-        let line = PathKind::Linear { scale: 1.0 };
         match op {
-            OpKind::Pick => {
-                let stock = self.model.parts[part].stock;
-                let opening = self.model.gripper.opening.1;
-                let width = self.scene.shapes[part].grasp.width;
-                if width > opening + 1e-12 {
-                    return Err(KinError::TooWide {
-                        part: name,
-                        width: super::lower::mm(width),
-                        opening: super::lower::mm(opening),
-                        span,
-                    });
-                }
-                let grasp = self.tool_for(part, &stock);
-                let step = |s: &str| format!("pick {name}: {s}");
-                let high = self.travel_height().max(grasp.position[2]);
-                self.push(
-                    StepKind::Approach,
-                    lifted(grasp, high),
-                    PathKind::Joint,
-                    step("approach"),
-                );
-                self.push(StepKind::Descend, grasp, line, step("descend"));
-                self.top[part] = None;
-                self.carried = Some((part, stock.yaw));
-                let actuation = self.model.gripper.actuation;
-                self.push_event(
-                    StepKind::Grasp,
-                    grasp,
-                    PathKind::Dwell { seconds: actuation },
-                    step("grasp"),
-                    Some(GripperEvent::Close(PartId(part))),
-                );
-                let high = self.travel_height().max(grasp.position[2]);
-                self.push(StepKind::Lift, lifted(grasp, high), line, step("lift"));
-            }
+            OpKind::Pick => self.pick(part),
             OpKind::Move { via, to, linear } => {
-                let yaw = self.carried.map_or(to.yaw, |(_, y)| y);
-                let step = format!("move {name}");
-                for p in via {
-                    let tool = self.tool_for(part, &Pose { position: *p, yaw });
-                    self.push(StepKind::Via, tool, PathKind::Joint, format!("{step}: via"));
-                }
-                let tool = self.tool_for(part, to);
-                let path = if *linear { line } else { PathKind::Joint };
-                self.push(StepKind::Transfer, tool, path, step);
+                self.transfer(part, via, to, *linear);
+                Ok(())
             }
-            OpKind::Rotate { angle, axis } => {
-                if axis.dim != Dim::Z {
-                    return Err(KinError::Tilt {
-                        part: name,
-                        axis: axis.to_string(),
-                        span,
-                    });
-                }
-                let turn = if axis.negative { -angle } else { *angle };
-                if let Some((p, y)) = &mut self.carried
-                    && *p == part
-                {
-                    *y += turn;
-                }
-                let now = self.tool;
-                let turned = ToolPose {
-                    yaw: now.yaw + turn,
-                    ..now
-                };
-                self.push(
-                    StepKind::Rotate,
-                    turned,
-                    PathKind::Joint,
-                    format!("rotate {name}"),
-                );
-            }
-            OpKind::Place => {
-                let (at, along, compliance) = (
-                    task.placement.at,
-                    task.placement.along,
-                    task.placement.compliance,
-                );
-                if along.dim == Dim::Z && !along.negative {
-                    return Err(KinError::FromBelow { part: name, span });
-                }
-                let goal = self.tool_for(part, &at);
-                let step = |s: &str| format!("place {name}: {s}");
-                let scale = if compliance { COMPLIANT_SCALE } else { 1.0 };
-                let insert = PathKind::Linear { scale };
-                let back = along.vector().map(|v| -v);
-                let start = if along.dim == Dim::Z {
-                    goal
-                } else {
-                    ToolPose {
-                        position: [0, 1, 2].map(|k| goal.position[k] + back[k] * SIDE_APPROACH),
-                        ..goal
-                    }
-                };
-                let high = self.travel_height().max(start.position[2]);
-                self.push(
-                    StepKind::Approach,
-                    lifted(start, high),
-                    PathKind::Joint,
-                    step("approach"),
-                );
-                if along.dim == Dim::Z {
-                    if compliance {
-                        let stretch = lifted(goal, goal.position[2] + COMPLIANT_STRETCH);
-                        self.push(StepKind::Descend, stretch, line, step("descend"));
-                    }
-                } else {
-                    self.push(StepKind::Descend, start, line, step("descend"));
-                }
-                self.push(StepKind::Insert, goal, insert, step("insert"));
-                self.carried = None;
-                let actuation = self.model.gripper.actuation;
-                self.push_event(
-                    StepKind::Release,
-                    goal,
-                    PathKind::Dwell { seconds: actuation },
-                    step("release"),
-                    Some(GripperEvent::Open(PartId(part))),
-                );
-                self.top[part] = self.scene.parts[part].bounds().map(|b| b.max[2]);
-                if along.dim != Dim::Z {
-                    self.push(StepKind::Withdraw, start, line, step("withdraw"));
-                }
-                let now = self.tool;
-                let high = self.travel_height().max(now.position[2]);
-                self.push(StepKind::Retreat, lifted(now, high), line, step("retreat"));
-            }
+            OpKind::Rotate { angle, axis } => self.rotate(part, *angle, *axis),
+            OpKind::Place => self.place(part, &task.placement),
         }
+    }
+
+    /// Approach above the stock, descend, grasp, lift.
+    fn pick(&mut self, part: usize) -> Result<(), KinError> {
+        let name = self.name(part).to_string();
+        let stock = self.model.parts[part].stock;
+        let opening = self.model.gripper.opening.1;
+        let width = self.scene.shapes[part].grasp.width;
+        if width > opening + 1e-12 {
+            return Err(KinError::TooWide {
+                part: name,
+                width: super::lower::mm(width),
+                opening: super::lower::mm(opening),
+                span: self.span,
+            });
+        }
+        let grasp = self.tool_for(part, &stock);
+        let step = |s: &str| format!("pick {name}: {s}");
+        let high = self.travel_height().max(grasp.position[2]);
+        let approach = lifted(grasp, high);
+        self.push(
+            StepKind::Approach,
+            approach,
+            PathKind::Joint,
+            step("approach"),
+        );
+        self.push(StepKind::Descend, grasp, LINE, step("descend"));
+        self.top[part] = None;
+        self.carried = Some((part, stock.yaw));
+        let dwell = PathKind::Dwell {
+            seconds: self.model.gripper.actuation,
+        };
+        let close = Some(GripperEvent::Close(PartId(part)));
+        self.push_event(StepKind::Grasp, grasp, dwell, step("grasp"), close);
+        let high = self.travel_height().max(grasp.position[2]);
+        self.push(StepKind::Lift, lifted(grasp, high), LINE, step("lift"));
+        Ok(())
+    }
+
+    /// Through the via points (at the yaw the part is held at) to the goal.
+    fn transfer(&mut self, part: usize, via: &[[f64; 3]], to: &Pose, linear: bool) {
+        let yaw = self.carried.map_or(to.yaw, |(_, y)| y);
+        let step = format!("move {}", self.name(part));
+        for p in via {
+            let tool = self.tool_for(part, &Pose { position: *p, yaw });
+            self.push(StepKind::Via, tool, PathKind::Joint, format!("{step}: via"));
+        }
+        let tool = self.tool_for(part, to);
+        let path = if linear { LINE } else { PathKind::Joint };
+        self.push(StepKind::Transfer, tool, path, step);
+    }
+
+    /// The wrist turns in place; only turns about z keep the part upright.
+    fn rotate(&mut self, part: usize, angle: f64, axis: Axis) -> Result<(), KinError> {
+        let name = self.name(part).to_string();
+        if axis.dim != Dim::Z {
+            return Err(KinError::Tilt {
+                part: name,
+                axis: axis.to_string(),
+                span: self.span,
+            });
+        }
+        let turn = if axis.negative { -angle } else { angle };
+        if let Some((p, y)) = &mut self.carried
+            && *p == part
+        {
+            *y += turn;
+        }
+        let now = self.tool;
+        let turned = ToolPose {
+            yaw: now.yaw + turn,
+            ..now
+        };
+        self.push(
+            StepKind::Rotate,
+            turned,
+            PathKind::Joint,
+            format!("rotate {name}"),
+        );
+        Ok(())
+    }
+
+    /// Approach above the goal (or the side start), descend, insert, release,
+    /// withdraw (side insertion), retreat.
+    fn place(&mut self, part: usize, placement: &Placement) -> Result<(), KinError> {
+        let name = self.name(part).to_string();
+        let (along, compliance) = (placement.along, placement.compliance);
+        if along.dim == Dim::Z && !along.negative {
+            return Err(KinError::FromBelow {
+                part: name,
+                span: self.span,
+            });
+        }
+        let goal = self.tool_for(part, &placement.at);
+        let step = |s: &str| format!("place {name}: {s}");
+        let scale = if compliance { COMPLIANT_SCALE } else { 1.0 };
+        let back = along.vector().map(|v| -v);
+        let side = along.dim != Dim::Z;
+        let start = if side {
+            ToolPose {
+                position: [0, 1, 2].map(|k| goal.position[k] + back[k] * SIDE_APPROACH),
+                ..goal
+            }
+        } else {
+            goal
+        };
+        let high = self.travel_height().max(start.position[2]);
+        let approach = lifted(start, high);
+        self.push(
+            StepKind::Approach,
+            approach,
+            PathKind::Joint,
+            step("approach"),
+        );
+        if side {
+            self.push(StepKind::Descend, start, LINE, step("descend"));
+        } else if compliance {
+            let stretch = lifted(goal, goal.position[2] + COMPLIANT_STRETCH);
+            self.push(StepKind::Descend, stretch, LINE, step("descend"));
+        }
+        let insert = PathKind::Linear { scale };
+        self.push(StepKind::Insert, goal, insert, step("insert"));
+        self.carried = None;
+        let dwell = PathKind::Dwell {
+            seconds: self.model.gripper.actuation,
+        };
+        let open = Some(GripperEvent::Open(PartId(part)));
+        self.push_event(StepKind::Release, goal, dwell, step("release"), open);
+        self.top[part] = self.scene.parts[part].bounds().map(|b| b.max[2]);
+        if side {
+            self.push(StepKind::Withdraw, start, LINE, step("withdraw"));
+        }
+        let now = self.tool;
+        let high = self.travel_height().max(now.position[2]);
+        self.push(StepKind::Retreat, lifted(now, high), LINE, step("retreat"));
         Ok(())
     }
 }
+
+/// A straight line at the joints' full limits.
+const LINE: PathKind = PathKind::Linear { scale: 1.0 };
 
 fn lifted(pose: ToolPose, z: f64) -> ToolPose {
     ToolPose {
