@@ -22,7 +22,7 @@ fn deg(radians: f64) -> String {
 fn path_text(path: PathKind) -> String {
     match path {
         PathKind::Joint => "joint".into(),
-        PathKind::Linear { scale } if scale == 1.0 => "line".into(),
+        PathKind::Linear { scale: 1.0 } => "line".into(),
         PathKind::Linear { scale } => format!("line ×{}", number(scale)),
         PathKind::Dwell { seconds } => format!("dwell {} s", number(seconds)),
         PathKind::Home => "joint, home".into(),

@@ -49,7 +49,7 @@ pub fn solve(robot: &Robot, steps: &[Step]) -> Solved {
             Err(failure) => {
                 return Solved {
                     solutions,
-                    failure: Some(failure),
+                    failure: Some(*failure),
                     warnings: s.warnings,
                 };
             }
@@ -72,11 +72,13 @@ struct Solver<'a> {
 }
 
 impl Solver<'_> {
-    fn step(&mut self, step: &Step) -> Result<Solution, KinError> {
-        let target = ToolPose::upright(&step.target).ok_or_else(|| KinError::Unreachable {
-            step: step.label.clone(),
-            why: "the tool would tilt, and the robot carries parts upright".into(),
-            span: step.span,
+    fn step(&mut self, step: &Step) -> Result<Solution, Box<KinError>> {
+        let target = ToolPose::upright(&step.target).ok_or_else(|| {
+            Box::new(KinError::Unreachable {
+                step: step.label.clone(),
+                why: "the tool would tilt, and the robot carries parts upright".into(),
+                span: step.span,
+            })
         })?;
         let solution = match step.path {
             PathKind::Dwell { .. } => Solution::Joints(self.q.clone()),
@@ -101,7 +103,7 @@ impl Solver<'_> {
 
     /// The joint values every millimetre along the straight line from where
     /// the tool is to `target`.
-    fn line(&mut self, target: ToolPose, step: &Step) -> Result<Solution, KinError> {
+    fn line(&mut self, target: ToolPose, step: &Step) -> Result<Solution, Box<KinError>> {
         let from = kin::tool_pose(self.robot, &self.q);
         let length = super::lower::distance(&from.position, &target.position);
         if length < 1e-12 {
@@ -133,7 +135,7 @@ impl Solver<'_> {
         target: &ToolPose,
         near: &[f64],
         step: &Step,
-    ) -> Result<Vec<f64>, KinError> {
+    ) -> Result<Vec<f64>, Box<KinError>> {
         let robot = self.robot;
         let span = step.span;
         match kin::inverse(robot, target, near) {
@@ -153,7 +155,7 @@ impl Solver<'_> {
                 }
                 Ok(q)
             }
-            Err(e) => Err(ik_error(robot, e, target, &step.label, span)),
+            Err(e) => Err(Box::new(ik_error(robot, e, target, &step.label, span))),
         }
     }
 }
