@@ -162,7 +162,7 @@ pub fn plan(model: &Model, scene: &Scene) -> Steps {
             if let Err(failure) = b.operation(task, &op.kind) {
                 return Steps {
                     steps: b.steps,
-                    failure: Some(failure),
+                    failure: Some(*failure),
                 };
             }
         }
@@ -253,7 +253,7 @@ impl Builder<'_> {
     }
 
     /// The steps of one operation, or why it cannot be done.
-    fn operation(&mut self, task: &Task, op: &OpKind) -> Result<(), KinError> {
+    fn operation(&mut self, task: &Task, op: &OpKind) -> Result<(), Box<KinError>> {
         let part = task.part.0;
         match op {
             OpKind::Pick => self.pick(part),
@@ -267,18 +267,18 @@ impl Builder<'_> {
     }
 
     /// Approach above the stock, descend, grasp, lift.
-    fn pick(&mut self, part: usize) -> Result<(), KinError> {
+    fn pick(&mut self, part: usize) -> Result<(), Box<KinError>> {
         let name = self.name(part).to_string();
         let stock = self.model.parts[part].stock;
         let opening = self.model.gripper.opening.1;
         let width = self.scene.shapes[part].grasp.width;
         if width > opening + 1e-12 {
-            return Err(KinError::TooWide {
+            return Err(Box::new(KinError::TooWide {
                 part: name,
                 width: super::lower::mm(width),
                 opening: super::lower::mm(opening),
                 span: self.span,
-            });
+            }));
         }
         let grasp = self.tool_for(part, &stock);
         let step = |s: &str| format!("pick {name}: {s}");
@@ -317,14 +317,14 @@ impl Builder<'_> {
     }
 
     /// The wrist turns in place; only turns about z keep the part upright.
-    fn rotate(&mut self, part: usize, angle: f64, axis: Axis) -> Result<(), KinError> {
+    fn rotate(&mut self, part: usize, angle: f64, axis: Axis) -> Result<(), Box<KinError>> {
         let name = self.name(part).to_string();
         if axis.dim != Dim::Z {
-            return Err(KinError::Tilt {
+            return Err(Box::new(KinError::Tilt {
                 part: name,
                 axis: axis.to_string(),
                 span: self.span,
-            });
+            }));
         }
         let turn = if axis.negative { -angle } else { angle };
         if let Some((p, y)) = &mut self.carried
@@ -348,14 +348,14 @@ impl Builder<'_> {
 
     /// Approach above the goal (or the side start), descend, insert, release,
     /// withdraw (side insertion), retreat.
-    fn place(&mut self, part: usize, placement: &Placement) -> Result<(), KinError> {
+    fn place(&mut self, part: usize, placement: &Placement) -> Result<(), Box<KinError>> {
         let name = self.name(part).to_string();
         let (along, compliance) = (placement.along, placement.compliance);
         if along.dim == Dim::Z && !along.negative {
-            return Err(KinError::FromBelow {
+            return Err(Box::new(KinError::FromBelow {
                 part: name,
                 span: self.span,
-            });
+            }));
         }
         let goal = self.tool_for(part, &placement.at);
         let step = |s: &str| format!("place {name}: {s}");
