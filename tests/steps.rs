@@ -136,7 +136,9 @@ fn the_steps_need_no_kinematics() {
     assert_eq!(steps.len(), 39);
     assert_eq!(steps, full);
     // … and the inverse kinematics then refuses the first pick, 425 mm out.
-    let errors = asmc::compile(&file).err().expect("out of reach");
+    let Err(errors) = asmc::compile(&file) else {
+        panic!("out of reach, yet compiled");
+    };
     assert_eq!(
         errors[0].code().map(|c| c.to_string()).as_deref(),
         Some("asmc::E0302")
@@ -156,7 +158,9 @@ fn a_collision_is_data_naming_its_task_operation_and_obstacle() {
         checked.model.expect("checks"),
         checked.scene.expect("scene"),
     );
-    let errors = asmc::traj::lower(&model, &scene).err().expect("collides");
+    let Err(errors) = asmc::traj::lower(&model, &scene) else {
+        panic!("no collision");
+    };
     let [KinError::Collision { hit, .. }] = errors.as_slice() else {
         panic!("one collision: {errors:?}");
     };
@@ -213,13 +217,13 @@ fn resequencing_drops_the_colliding_move_from_the_collision_data() {
         plan.sequence_count().map(|c| c.to_string()).as_deref(),
         Some("2")
     );
-    let taught = asmc::reseq::program(&ast, &plan, &[0, 1], "1")
-        .ok()
-        .expect("clear");
+    let Ok(taught) = asmc::reseq::program(&ast, &plan, &[0, 1], "1") else {
+        panic!("the taught order is clear");
+    };
     assert!(taught.dropped.is_empty());
-    let swapped = asmc::reseq::program(&ast, &plan, &[1, 0], "2")
-        .ok()
-        .expect("compiles once the move is dropped");
+    let Ok(swapped) = asmc::reseq::program(&ast, &plan, &[1, 0], "2") else {
+        panic!("the swapped order compiles once the move is dropped");
+    };
     assert_eq!(
         swapped.dropped,
         ["move P2 via (255, -15, 5) to (350, 150, 100)"]
