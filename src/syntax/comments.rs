@@ -2,7 +2,7 @@
 //! source order.
 
 use super::ast::Comment;
-use super::parser::Rule;
+use super::grammar::Rule;
 use pest::iterators::Pair;
 
 /// The comments of a file, in source order, with a cursor: each comment is

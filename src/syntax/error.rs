@@ -1,6 +1,6 @@
 //! Syntax diagnostics (`asmc::E00xx`) and the pest → miette bridge.
 
-use super::parser::Rule;
+use super::grammar::Rule;
 use super::span::Span;
 use crate::suggest;
 use miette::Diagnostic;
@@ -211,7 +211,7 @@ fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option
     if found.is_empty() && wants("`}`") {
         return Some("a block opened with `{` is not closed; add the missing `}`".into());
     }
-    if super::parser::is_keyword(found) && wants("a name") {
+    if super::grammar::is_keyword(found) && wants("a name") {
         return Some(format!(
             "`{found}` is a keyword and cannot be used as a name"
         ));

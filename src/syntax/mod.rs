@@ -6,8 +6,10 @@
 
 mod args;
 pub mod ast;
+mod children;
 mod comments;
 pub mod error;
+mod grammar;
 mod limits;
 mod parser;
 pub mod printer;

@@ -1,22 +1,19 @@
 //! pest → typed AST, in one pass: one function per grammar rule.
 //!
-//! No pest pair leaves this module. A tree the grammar cannot produce is a
-//! [`SyntaxError::Malformed`], never a panic.
+//! No pest pair leaves `syntax`: the pest parser and its rules are in
+//! `grammar.rs`, the walk over a pair's children in `children.rs`. A tree the
+//! grammar cannot produce is a [`SyntaxError::Malformed`], never a panic.
 
 use super::args::{ArgValue, PrimitiveArgs};
 use super::ast::*;
+use super::children::{Children, kids, unexpected};
 use super::comments::CommentQueue;
 use super::error::SyntaxError;
+use super::grammar::{AsmParser, PRATT, Rule};
 use super::limits::{self, MAX_CSG_DEPTH};
 use pest::Parser;
-use pest::iterators::{Pair, Pairs};
-use pest::pratt_parser::{Assoc, Op, PrattParser};
+use pest::iterators::Pair;
 use std::cell::RefCell;
-use std::sync::LazyLock;
-
-#[derive(pest_derive::Parser)]
-#[grammar = "../grammar/asm.pest"]
-pub(crate) struct AsmParser;
 
 /// Parse a whole file. Returns every syntax diagnostic found.
 pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
@@ -80,97 +77,6 @@ struct Builder<'s> {
     comments: RefCell<CommentQueue>,
     /// Problems that do not stop the walk (bad arguments, huge numbers).
     errors: RefCell<Vec<SyntaxError>>,
-}
-
-static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
-    PrattParser::new()
-        .op(Op::infix(Rule::union_op, Assoc::Left) | Op::infix(Rule::difference_op, Assoc::Left))
-        .op(Op::infix(Rule::intersection_op, Assoc::Left))
-        .op(Op::postfix(Rule::placement))
-});
-
-/// The children of a pair that carry meaning: comments and keywords dropped.
-fn kids(pair: Pair<'_, Rule>) -> Children<'_> {
-    Children {
-        span: pair.as_span().into(),
-        rule: pair.as_rule(),
-        inner: pair.into_inner(),
-    }
-}
-
-struct Children<'i> {
-    span: Span,
-    rule: Rule,
-    inner: Pairs<'i, Rule>,
-}
-
-impl<'i> Iterator for Children<'i> {
-    type Item = Pair<'i, Rule>;
-
-    fn next(&mut self) -> Option<Pair<'i, Rule>> {
-        self.inner.by_ref().find(|p| !is_trivia(p.as_rule()))
-    }
-}
-
-impl<'i> Children<'i> {
-    /// The next child, which must follow the rule `rule`.
-    fn expect(&mut self, rule: Rule) -> Result<Pair<'i, Rule>> {
-        match self.next() {
-            Some(p) if p.as_rule() == rule => Ok(p),
-            Some(p) => Err(SyntaxError::malformed(
-                format!(
-                    "{:?} where {:?} was expected in {:?}",
-                    p.as_rule(),
-                    rule,
-                    self.rule
-                ),
-                p.as_span().into(),
-            )),
-            None => Err(SyntaxError::malformed(
-                format!("missing {:?} in {:?}", rule, self.rule),
-                self.span,
-            )),
-        }
-    }
-
-    /// The next child if it follows the rule `rule`.
-    fn optional(&mut self, rule: Rule) -> Option<Pair<'i, Rule>> {
-        let mut peek = self.inner.clone();
-        let next = peek.find(|p| !is_trivia(p.as_rule()))?;
-        if next.as_rule() == rule {
-            self.inner = peek;
-            Some(next)
-        } else {
-            None
-        }
-    }
-}
-
-/// Comments, the end of input, and keywords (`kw_*` rules) carry no meaning
-/// in the tree: the rule around a keyword says everything.
-fn is_trivia(rule: Rule) -> bool {
-    static TRIVIA: LazyLock<Vec<bool>> = LazyLock::new(|| {
-        let rules = || Rule::all_rules().iter().copied().chain([Rule::EOI]);
-        let mut trivia = vec![false; rules().map(|r| r as usize + 1).max().unwrap_or(0)];
-        for rule in rules() {
-            trivia[rule as usize] =
-                matches!(rule, Rule::COMMENT | Rule::EOI) || format!("{rule:?}").starts_with("kw_");
-        }
-        trivia
-    });
-    TRIVIA[rule as usize]
-}
-
-/// Whether `word` is a reserved keyword, by the grammar's own `keyword` rule.
-pub(crate) fn is_keyword(word: &str) -> bool {
-    AsmParser::parse(Rule::keyword, word).is_ok_and(|pairs| pairs.as_str() == word)
-}
-
-fn unexpected(pair: &Pair<'_, Rule>, context: &str) -> SyntaxError {
-    SyntaxError::malformed(
-        format!("unexpected {:?} in {context}", pair.as_rule()),
-        pair.as_span().into(),
-    )
 }
 
 impl Builder<'_> {

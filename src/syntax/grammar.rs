@@ -1,0 +1,44 @@
+//! The pest parser generated from `grammar/asm.pest`, its [`Rule`]s, and the
+//! facts about rules the rest of `syntax` needs: which carry no meaning, the
+//! operator precedence of CSG expressions, the reserved words.
+//!
+//! This is the ground of `syntax`: it depends on nothing else here, and the
+//! builder (`parser.rs`), the pest error bridge (`error.rs`) and the comment
+//! queue (`comments.rs`) all depend on it.
+
+use pest::Parser;
+use pest::pratt_parser::{Assoc, Op, PrattParser};
+use std::sync::LazyLock;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/asm.pest"]
+pub(crate) struct AsmParser;
+
+/// The precedence of the CSG operators: `+` and `-` bind loosest, then `&`,
+/// then a placement `@ …`.
+pub(crate) static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
+    PrattParser::new()
+        .op(Op::infix(Rule::union_op, Assoc::Left) | Op::infix(Rule::difference_op, Assoc::Left))
+        .op(Op::infix(Rule::intersection_op, Assoc::Left))
+        .op(Op::postfix(Rule::placement))
+});
+
+/// Comments, the end of input, and keywords (`kw_*` rules) carry no meaning
+/// in the tree: the rule around a keyword says everything.
+pub(crate) fn is_trivia(rule: Rule) -> bool {
+    static TRIVIA: LazyLock<Vec<bool>> = LazyLock::new(|| {
+        let rules = || Rule::all_rules().iter().copied().chain([Rule::EOI]);
+        let mut trivia = vec![false; rules().map(|r| r as usize + 1).max().unwrap_or(0)];
+        for rule in rules() {
+            trivia[rule as usize] =
+                matches!(rule, Rule::COMMENT | Rule::EOI) || format!("{rule:?}").starts_with("kw_");
+        }
+        trivia
+    });
+    TRIVIA[rule as usize]
+}
+
+/// Whether `word` is a reserved keyword, by the grammar's own `keyword` rule.
+pub(crate) fn is_keyword(word: &str) -> bool {
+    AsmParser::parse(Rule::keyword, word).is_ok_and(|pairs| pairs.as_str() == word)
+}
