@@ -6,6 +6,7 @@
 //! `traj` → `emit`. The library does no printing of its own: it returns
 //! values and diagnostics, and the binary (`src/main.rs`) decides what to show.
 
+pub mod base;
 pub mod diagnostics;
 pub mod emit;
 pub mod geom;

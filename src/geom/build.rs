@@ -2,8 +2,8 @@
 
 use super::region::Region;
 use super::stack::Stack;
+use crate::base::Dim;
 use crate::sema::model::{Pose, Solid};
-use crate::syntax::ast::Dim;
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
@@ -145,7 +145,7 @@ pub fn placed(stack: &Stack, pose: &Pose) -> Stack {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::syntax::ast::BoolOp;
+    use crate::base::BoolOp;
 
     #[test]
     fn a_solid_shared_sixty_times_over_is_built_once_per_level() {

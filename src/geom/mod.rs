@@ -17,9 +17,9 @@ pub use error::GeomError;
 pub use region::Region;
 pub use stack::Stack;
 
+use crate::base;
 use crate::sema::model::{Model, OpKind, PartId, Support};
 use crate::syntax::Span;
-use crate::syntax::printer;
 use stack::Aabb;
 use std::cell::Cell;
 
@@ -58,10 +58,7 @@ impl Scene {
             Err(build::BuildError::Unsupported(u)) => {
                 errors.push(GeomError::UnsupportedRotation {
                     part: name.to_string(),
-                    angle: format!(
-                        "{} deg",
-                        printer::number((u.angle.to_degrees() * 1e6).round() / 1e6)
-                    ),
+                    angle: format!("{} deg", base::rounded(u.angle.to_degrees(), 6)),
                     axis: u.dim.name(),
                     span,
                 });
@@ -291,13 +288,13 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
 }
 
 fn mm(metres: f64) -> String {
-    printer::number((metres * 1e3 * 1e4).round() / 1e4)
+    base::mm(metres, 4)
 }
 
 fn mm2(square_metres: f64) -> String {
-    printer::number((square_metres * 1e6 * 1e2).round() / 1e2)
+    base::rounded(square_metres * 1e6, 2)
 }
 
 fn mm3(cubic_metres: f64) -> String {
-    printer::number((cubic_metres * 1e9 * 1e2).round() / 1e2)
+    base::rounded(cubic_metres * 1e9, 2)
 }

@@ -2,8 +2,8 @@
 
 use super::region::{AREA_TOLERANCE, Region};
 use super::stack::{Stack, Z_TOLERANCE};
+use crate::base::Dim;
 use crate::sema::model::Axis;
-use crate::syntax::ast::Dim;
 
 /// Volumes at or below this (m³, i.e. 10⁻³ mm³) count as no overlap.
 pub const VOLUME_TOLERANCE: f64 = 1e-12;

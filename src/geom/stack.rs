@@ -5,7 +5,7 @@
 //! bottom faces, and top-down sweeps follow directly.
 
 use super::region::{AREA_TOLERANCE, Rect, Region};
-use crate::syntax::ast::BoolOp;
+use crate::base::BoolOp;
 
 /// Heights closer than this (m, i.e. 1 nm) are the same height: faces at
 /// 0.002 + 0.008 and at 0.01 touch.

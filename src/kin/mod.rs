@@ -5,8 +5,8 @@
 //! A tool pose is the grasp point's position and the gripper's yaw about the
 //! vertical: parts are carried upright.
 
+use crate::base::Dim;
 use crate::sema::model::{Joint, JointKind, Robot, RobotKind};
-use crate::syntax::ast::Dim;
 use nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
 use std::f64::consts::{PI, TAU};
 

@@ -90,10 +90,7 @@ fn header(
 ) -> Vec<String> {
     let mut lines = vec![
         format!("// SeqNo : {number} {}", plan.sequence_text(order)),
-        format!(
-            "// Cycle time: {} s",
-            printer::number((cycle * 1e3).round() / 1e3)
-        ),
+        format!("// Cycle time: {} s", crate::base::rounded(cycle, 3)),
         "// Re-programmed by asmc resequence from the taught program.".to_string(),
     ];
     for d in dropped {

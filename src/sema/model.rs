@@ -66,7 +66,7 @@ pub enum Solid {
         height: f64,
     },
     Boolean {
-        op: crate::syntax::ast::BoolOp,
+        op: crate::base::BoolOp,
         lhs: Arc<Solid>,
         rhs: Arc<Solid>,
     },
@@ -84,13 +84,13 @@ pub enum Solid {
 /// A coordinate axis with a sense.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Axis {
-    pub dim: crate::syntax::ast::Dim,
+    pub dim: crate::base::Dim,
     pub negative: bool,
 }
 
 impl Axis {
     pub const NEG_Z: Axis = Axis {
-        dim: crate::syntax::ast::Dim::Z,
+        dim: crate::base::Dim::Z,
         negative: true,
     };
 
@@ -168,12 +168,12 @@ pub struct Joint {
     pub span: Span,
 }
 
-pub use crate::syntax::ast::JointKind;
+pub use crate::base::JointKind;
 
 impl Joint {
     /// The joint's range as a user would write it: `-170..170 deg`, `0..600 mm`.
     pub fn range_text(&self) -> String {
-        use crate::syntax::printer::number;
+        use crate::base::number;
         match self.kind {
             JointKind::Revolute => format!(
                 "{}..{} deg",

@@ -4,10 +4,10 @@ use super::error::SemaError;
 use super::model::{Axis, Op, OpKind, PartId, Pose, Robot, RobotKind, Support, Task};
 use super::units::{Kind, Units};
 use super::workcell::{point, pose};
+use crate::base::{self, Dim, JointKind};
 use crate::suggest;
 use crate::syntax::Span;
-use crate::syntax::ast::{self, Dim, JointKind};
-use crate::syntax::printer;
+use crate::syntax::ast;
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
 
@@ -492,8 +492,7 @@ fn is_whole_turn(angle: f64) -> bool {
 }
 
 fn degrees(angle: f64) -> String {
-    let d = (angle.to_degrees() * 1e6).round() / 1e6;
-    format!("{} deg", printer::number(d))
+    base::deg(angle, 6)
 }
 
 /// Whether the robot has a joint that turns the held part about `dim`.

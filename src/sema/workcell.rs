@@ -451,7 +451,7 @@ fn check_cylindrical(
                 errors.push(SemaError::OutOfRange {
                     what: "the column height `d1`".into(),
                     bound: "positive",
-                    value: format!("{} mm", printer::number(value * 1e3)),
+                    value: format!("{} mm", crate::base::number(value * 1e3)),
                     span: name.span,
                     help: "`d1` is the height of the arm above the robot's base".into(),
                 });

@@ -8,6 +8,8 @@
 //! program is re-ordered.
 
 pub use super::span::Span;
+/// The ground floor's types that the tree uses, re-exported for its readers.
+pub use crate::base::{BoolOp, Dim, JointKind};
 
 /// A whole file.
 #[derive(Clone, Debug, PartialEq)]
@@ -106,32 +108,6 @@ pub enum CsgKind {
         solid: Box<Csg>,
         transform: Transform,
     },
-}
-
-/// A regularized Boolean set operation.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BoolOp {
-    Union,
-    Difference,
-    Intersection,
-}
-
-impl BoolOp {
-    pub fn symbol(self) -> &'static str {
-        match self {
-            BoolOp::Union => "+",
-            BoolOp::Difference => "-",
-            BoolOp::Intersection => "&",
-        }
-    }
-
-    /// Binding strength: `&` binds tighter than `+` and `-`.
-    pub fn precedence(self) -> u8 {
-        match self {
-            BoolOp::Union | BoolOp::Difference => 1,
-            BoolOp::Intersection => 2,
-        }
-    }
 }
 
 /// A primitive solid, in its own frame.
@@ -285,21 +261,6 @@ pub struct Joint {
     pub axis: Axis,
     pub offset: Option<Point3>,
     pub props: Vec<JointProp>,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointKind {
-    Revolute,
-    Prismatic,
-}
-
-impl JointKind {
-    pub fn keyword(self) -> &'static str {
-        match self {
-            JointKind::Revolute => "revolute",
-            JointKind::Prismatic => "prismatic",
-        }
-    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -508,31 +469,6 @@ pub struct Axis {
     /// `-x` rather than `x` (or `+x`, which means the same).
     pub negative: bool,
     pub span: Span,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Dim {
-    X,
-    Y,
-    Z,
-}
-
-impl Dim {
-    pub fn index(self) -> usize {
-        match self {
-            Dim::X => 0,
-            Dim::Y => 1,
-            Dim::Z => 2,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Dim::X => "x",
-            Dim::Y => "y",
-            Dim::Z => "z",
-        }
-    }
 }
 
 impl std::fmt::Display for Axis {

@@ -7,6 +7,7 @@
 //! expressions only where precedence needs them. `parse(print(ast)) == ast`.
 
 use super::ast::*;
+use crate::base::number;
 use std::fmt::Write;
 
 /// Print a file in canonical form.
@@ -21,18 +22,6 @@ pub fn print_csg(csg: &Csg) -> String {
     let mut s = String::new();
     csg_into(&mut s, csg, 0);
     s
-}
-
-/// Print a number in its shortest form that reads back to the same value.
-pub fn number(value: f64) -> String {
-    let magnitude = value.abs();
-    if value.fract() == 0.0 && magnitude < 1e15 {
-        format!("{}", value as i64)
-    } else if !(1e-4..1e15).contains(&magnitude) {
-        format!("{value:e}")
-    } else {
-        format!("{value}")
-    }
 }
 
 /// Print a quantity as `value [unit]`.
@@ -399,24 +388,4 @@ fn string(value: &str) -> String {
     }
     s.push('"');
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers_print_shortest_and_exact() {
-        assert_eq!(number(40.0), "40");
-        assert_eq!(number(-170.0), "-170");
-        assert_eq!(number(0.1), "0.1");
-        assert_eq!(number(2.5e-7), "2.5e-7");
-        assert_eq!(number(1e300), "1e300");
-        assert_eq!(number(1e15), "1e15");
-        assert_eq!(number(-1.5e16), "-1.5e16");
-        assert_eq!(number(0.00012), "0.00012");
-        for v in [0.1, 1.0 / 3.0, 123456.789, 1e15, 9.999e14, -0.0] {
-            assert_eq!(number(v).parse::<f64>().unwrap(), v);
-        }
-    }
 }

@@ -15,13 +15,12 @@
 use super::error::KinError;
 use super::profile::{Limits, Profile, min_time};
 use super::{Motion, Segment, Trajectory, joint_limits, joint_motion};
+use crate::base::{self, Dim};
 use crate::geom::query::{Pieces, first_contact_pieces};
 use crate::geom::{Scene, Stack, build};
 use crate::kin::{self, IkError, ToolPose};
 use crate::sema::model::{JointKind, Model, OpKind, Pose, RobotKind};
 use crate::syntax::Span;
-use crate::syntax::ast::Dim;
-use crate::syntax::printer;
 
 /// How far above the highest solid present the carried part (or the empty
 /// gripper) travels, m.
@@ -645,14 +644,11 @@ fn lifted(pose: ToolPose, z: f64) -> ToolPose {
 }
 
 fn mm(metres: f64) -> String {
-    printer::number((metres * 1e3 * 1e3).round() / 1e3)
+    base::mm(metres, 3)
 }
 
 fn deg(radians: f64) -> String {
-    format!(
-        "{} deg",
-        printer::number((radians.to_degrees() * 1e3).round() / 1e3)
-    )
+    base::deg(radians, 3)
 }
 
 fn joint_value(kind: JointKind, value: f64) -> String {
