@@ -4,9 +4,11 @@
 //! [`syntax`] (text → typed AST, and the canonical printer back) → `sema`
 //! (names, units, types → a checked model) → `geom` → `plan` / `kin` →
 //! `traj` → `emit`. The library does no printing of its own: it returns
-//! values and diagnostics, and the binary (`src/main.rs`) decides what to show.
+//! values and diagnostics, and the command line's layer ([`cli`], run by
+//! `src/main.rs`) decides what to show.
 
 pub mod base;
+pub mod cli;
 pub mod diagnostics;
 pub mod emit;
 pub mod geom;

@@ -6,7 +6,7 @@
 use asmc::diagnostics::SourceFile;
 use asmc::plan::Plan;
 use asmc::plan::enumerate::{Extensions, rank};
-use asmc::reseq;
+use asmc::reseq::{self, Selection};
 use asmc::syntax::ast::File;
 use num_bigint::BigUint;
 
@@ -15,14 +15,11 @@ fn load(name: &str) -> (File, Plan, Vec<f64>) {
     let text = std::fs::read_to_string(&path).expect("readable");
     let (model, plan, _) = asmc::plan(&SourceFile::new(path, text.clone()))
         .unwrap_or_else(|d| panic!("{} diagnostics", d.len()));
-    let volumes = model
-        .parts
-        .iter()
-        .map(|p| asmc::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
-        .collect();
+    let volumes = reseq::volumes(&model);
     (asmc::syntax::parse(&text).expect("parses"), plan, volumes)
 }
 
+/// Every feasible order of the plan, by the planner's own walk (the oracle).
 fn orders(plan: &Plan) -> Vec<Vec<usize>> {
     let mut walk = Extensions::<u128>::new(&plan.poset);
     let mut out = Vec::new();
@@ -32,42 +29,33 @@ fn orders(plan: &Plan) -> Vec<Vec<usize>> {
     out
 }
 
-/// Every program, compiled on all cores: (SeqNo, program).
-fn all_programs(ast: &File, plan: &Plan) -> Vec<reseq::Program> {
-    let orders = orders(plan);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let chunk = orders.len().div_ceil(threads).max(1);
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = orders
-            .chunks(chunk)
-            .enumerate()
-            .map(|(c, part)| {
-                scope.spawn(move || {
-                    part.iter()
-                        .enumerate()
-                        .map(|(i, order)| {
-                            let number = (c * chunk + i + 1).to_string();
-                            reseq::program(ast, plan, order, &number).unwrap_or_else(|d| {
-                                panic!("sequence {number}: {} diagnostics", d.diagnostics.len())
-                            })
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().expect("a worker"))
-            .collect()
-    })
+/// Every program, chosen and compiled on all cores as `asmc resequence --all`
+/// does, in SeqNo order.
+fn all_programs(ast: &File, plan: &Plan, volumes: &[f64]) -> Vec<reseq::Program> {
+    let all = Selection {
+        all: true,
+        ..Selection::default()
+    };
+    let choice = reseq::choose(plan, volumes, &all).expect("no guard with --all");
+    let mut programs = Vec::new();
+    let run = reseq::compile_all(ast, plan, choice, reseq::workers(), &|_| {}, |outcome| {
+        let number = outcome.number;
+        let program = outcome
+            .result
+            .unwrap_or_else(|f| panic!("sequence {number}: {} diagnostics", f.diagnostics.len()));
+        programs.push(program);
+        Ok::<(), ()>(())
+    });
+    assert!(run.is_ok(), "a worker panicked");
+    programs
 }
 
 /// The pendulum's 840 programs, compiled once for the tests that read them.
 fn pendulum_programs() -> &'static [reseq::Program] {
     static PROGRAMS: std::sync::OnceLock<Vec<reseq::Program>> = std::sync::OnceLock::new();
     PROGRAMS.get_or_init(|| {
-        let (ast, plan, _) = load("pendulum");
-        all_programs(&ast, &plan)
+        let (ast, plan, volumes) = load("pendulum");
+        all_programs(&ast, &plan, &volumes)
     })
 }
 
@@ -81,17 +69,7 @@ fn every_pendulum_program_checks_and_compiles_and_the_index_matches_appendix_a2(
     );
     let appendix = std::fs::read_to_string(path).expect("readable");
     let appendix: Vec<&str> = appendix.lines().collect();
-    let index: Vec<String> = programs
-        .iter()
-        .map(|p| {
-            p.text
-                .lines()
-                .next()
-                .expect("a header")
-                .trim_start_matches("// ")
-                .to_string()
-        })
-        .collect();
+    let index: Vec<&str> = programs.iter().map(|p| p.sequence_line()).collect();
     assert_eq!(&index[..20], &appendix[..20]);
     assert_eq!(&index[819..], &appendix[20..]);
     for p in programs {
@@ -107,8 +85,8 @@ fn every_pendulum_program_checks_and_compiles_and_the_index_matches_appendix_a2(
 
 #[test]
 fn every_random8_program_checks_and_compiles() {
-    let (ast, plan, _) = load("random8");
-    let programs = all_programs(&ast, &plan);
+    let (ast, plan, volumes) = load("random8");
+    let programs = all_programs(&ast, &plan, &volumes);
     assert_eq!(programs.len(), 48);
     for p in &programs {
         let checked = asmc::check(&SourceFile::new("emitted.asm", p.text.clone()));

@@ -12,10 +12,13 @@
 //! the best by cycle time, or the larger-first rule) and [`compile_all`]
 //! compiles them on all cores and hands them over in order, one at a time,
 //! so that any number of programs is written in memory independent of their
-//! number.
+//! number; [`write_programs`] puts them into the output directory under their
+//! [`ProgramNames`], with the [`Index`].
 
+mod output;
 mod program;
 mod run;
 
+pub use output::{Index, ProgramNames, volumes, workers, write_programs};
 pub use program::{Failure, Program, larger_first, program, reordered};
 pub use run::{Choice, Outcome, PROGRAM_GUARD, Refused, Selection, Stopped, choose, compile_all};

@@ -1,0 +1,166 @@
+//! The command line's arguments, as clap parses them.
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// A compiler for robotic assembly programs.
+///
+/// A `.asm` file declares parts (CSG solids), a workcell (table, robot arm,
+/// gripper, stock poses) and a program of assembly tasks refined into
+/// elementary robot operations. `asmc` checks it and prints it canonically.
+#[derive(Parser)]
+#[command(name = "asmc", version, about, long_about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Check a program and report every problem found.
+    ///
+    /// Exits 0 when the file is clean, 1 when it has errors.
+    Check {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// How to print diagnostics.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
+    /// Plan the assembly: precedence matrices, constraint graph, feasible sequences.
+    ///
+    /// Prints the intersection matrix IM and the precedence constraint matrix
+    /// CM in the thesis' layout, the constraint graph's edges, the number of
+    /// geometric checks and the exact number of feasible sequences.
+    Plan {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// How to print the plan.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+        /// List the feasible sequences, `SeqNo : N Table => …`, in the order of
+        /// the thesis' Appendix A (sequence 1 is the taught order).
+        #[arg(long)]
+        sequences: bool,
+        /// With `--sequences`: print at most N.
+        #[arg(long, value_name = "N", requires = "sequences")]
+        limit: Option<u64>,
+        /// With `--sequences`: start after the first K (no walk over them).
+        #[arg(long, value_name = "K", requires = "sequences", default_value = "0")]
+        skip: String,
+        /// With `--sequences`: print them all, however many.
+        #[arg(long, requires = "sequences", conflicts_with = "limit")]
+        all: bool,
+        /// Show the cells of IM and CM however many parts there are (by
+        /// default only up to 40 parts; above, their size).
+        #[arg(long)]
+        matrices: bool,
+        /// Draw the feasible assembly tree (cut after `--tree-nodes` nodes).
+        #[arg(long)]
+        tree: bool,
+        /// The most nodes of the tree to draw (at most 100 000).
+        #[arg(long, value_name = "N", default_value_t = 500, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+        tree_nodes: u32,
+        /// Print a Graphviz DOT graph instead: the constraint graph or the assembly tree.
+        #[arg(long, value_enum)]
+        dot: Option<Dot>,
+    },
+    /// Compile a program to joint trajectories.
+    ///
+    /// Lowers every operation to Cartesian waypoints, solves the inverse
+    /// kinematics, times each segment rest to rest (all joints synchronized,
+    /// time-optimal under their limits) and samples the motion at `--rate`.
+    /// Writes CSV or ROS `trajectory_msgs/JointTrajectory` JSON, by the output's
+    /// extension; prints the cycle time of each task on standard error.
+    Compile {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// The output file: `.csv` or `.json` (written atomically).
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<std::path::PathBuf>,
+        /// The sampling rate, in samples per second.
+        #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+        rate: f64,
+        /// Add each joint's velocity and acceleration to the CSV.
+        #[arg(long)]
+        derivatives: bool,
+    },
+    /// Write every feasible alternative program, re-ordered, in the same language.
+    ///
+    /// One complete program per feasible sequence, in the order of the
+    /// thesis' Appendix A (sequence 1 is the taught order), each checked and
+    /// compiled, headed by its sequence number, its order and its cycle time;
+    /// plus `index.txt`. The directory is written whole or not at all.
+    Resequence {
+        /// The taught `.asm` program, or `-` for standard input.
+        file: String,
+        /// The directory to write (replaced as a whole when complete).
+        #[arg(short, long, value_name = "DIR", required_unless_present = "count")]
+        output: Option<std::path::PathBuf>,
+        /// Print only the exact number of feasible programs.
+        #[arg(long)]
+        count: bool,
+        /// Write at most N programs.
+        #[arg(long, value_name = "N")]
+        limit: Option<u64>,
+        /// Start after the first K sequences.
+        #[arg(long, value_name = "K", default_value = "0")]
+        skip: String,
+        /// Write them all, however many.
+        #[arg(long, conflicts_with = "limit")]
+        all: bool,
+        /// Write the K programs with the least cycle time.
+        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..), conflicts_with_all = ["order", "limit", "skip", "all"])]
+        best: Option<u32>,
+        /// Write the one program a rule chooses: `larger-first` (thesis §6.2.4).
+        #[arg(long, value_enum, conflicts_with_all = ["limit", "skip", "all"])]
+        order: Option<Rule>,
+    },
+    /// Draw pictures of a program into a directory.
+    ///
+    /// Writes the constraint graph (`cg.dot`, `cg.svg`), the feasible assembly
+    /// tree (`tree.dot`, `tree.svg`), the workcell seen from above with the
+    /// overlapping footprints (`topview.svg`) and each joint's motion against
+    /// time (`joints.svg`). The directory is written whole or not at all.
+    Render {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// The directory to write (replaced as a whole when complete).
+        #[arg(short, long, value_name = "DIR")]
+        output: std::path::PathBuf,
+    },
+    /// Print a program in canonical form.
+    ///
+    /// Without options, prints the canonical form on standard output.
+    Fmt {
+        /// The `.asm` file, or `-` for standard input.
+        file: String,
+        /// Exit 1 if the file is not in canonical form; print nothing else.
+        #[arg(long, conflicts_with = "write")]
+        check: bool,
+        /// Rewrite the file in place (atomically).
+        #[arg(long)]
+        write: bool,
+    },
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+pub enum Rule {
+    /// Larger parts first (by volume), ties by the taught order.
+    LargerFirst,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+pub enum Dot {
+    /// The constraint graph CG.
+    Graph,
+    /// The feasible assembly tree.
+    Tree,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+pub enum Format {
+    /// Diagnostics drawn against the source, for people.
+    Human,
+    /// JSON on standard output, for tools: the diagnostics (`check`), the plan (`plan`).
+    Json,
+}

@@ -1,0 +1,102 @@
+//! What every command shares: reading the source, showing diagnostics, and
+//! writing to standard output and standard error the way a command line should
+//! (a reader that stops early ends the command quietly with status 141; a full
+//! disk is reported; a closed standard error is no failure).
+
+use super::args::Format;
+use crate::diagnostics::{self, BoxedDiagnostic, SourceFile, Style};
+use std::io::{IsTerminal, Write};
+use std::process::ExitCode;
+
+pub(crate) fn style() -> Style {
+    let color = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+    Style {
+        color,
+        ..Style::default()
+    }
+}
+
+/// The exit status of a command whose reader stopped early (`| head`): that
+/// of a process ended by SIGPIPE, as the shell reports it; nothing is printed.
+pub(crate) const BROKEN_PIPE: u8 = 141;
+
+/// Write to standard output through a buffer. A reader that stops early ends
+/// the command quietly; any other failure (a full disk) is reported.
+pub(crate) fn to_stdout(
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), ExitCode> {
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    write(&mut out)
+        .and_then(|()| std::io::Write::flush(&mut out))
+        .map_err(|e| output_failed("standard output", &e))
+}
+
+/// The exit code for an output that could not be written, reported.
+pub(crate) fn output_failed(what: &str, e: &std::io::Error) -> ExitCode {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return ExitCode::from(BROKEN_PIPE);
+    }
+    unwritten(crate::io::WriteError::Unwritable {
+        path: what.to_string(),
+        reason: e.to_string(),
+    })
+}
+
+/// Read the source, or report why it cannot be read.
+pub(crate) fn read(path: &str, format: Format) -> Result<SourceFile, ExitCode> {
+    crate::io::read_source(path).map_err(|(file, err)| report(&file, &[Box::new(err)], format))
+}
+
+/// Read the source and run a phase on it; its errors are shown and end the
+/// command, its warnings are shown and it goes on.
+pub(crate) fn load<T>(
+    path: &str,
+    format: Format,
+    phase: impl FnOnce(&SourceFile) -> Result<(T, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>>,
+) -> Result<(SourceFile, T), ExitCode> {
+    let file = read(path, format)?;
+    match phase(&file) {
+        Ok((value, warnings)) => {
+            if !warnings.is_empty() {
+                report(&file, &warnings, Format::Human);
+            }
+            Ok((file, value))
+        }
+        Err(diags) => Err(report(&file, &diags, format)),
+    }
+}
+
+/// Show diagnostics and return the exit code they call for.
+pub(crate) fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitCode {
+    match format {
+        Format::Json => {
+            let json = diagnostics::to_json(file, diags);
+            let text = serde_json::to_string_pretty(&json).unwrap_or_else(|_| "[]".into());
+            if let Err(code) = to_stdout(|w| writeln!(w, "{text}")) {
+                return code;
+            }
+        }
+        Format::Human if !diags.is_empty() => {
+            let _ = std::io::Write::write_all(
+                &mut std::io::stderr(),
+                diagnostics::render(file, diags, style()).as_bytes(),
+            );
+            say!("{}", diagnostics::summary(file, diags));
+        }
+        Format::Human => {}
+    }
+    if diagnostics::has_errors(diags) {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+/// Show why an output was not written, as a diagnostic without a source, and fail.
+pub(crate) fn unwritten(e: crate::io::WriteError) -> ExitCode {
+    let none = SourceFile::new("", "");
+    let _ =
+        std::io::stderr().write_all(diagnostics::render(&none, &[Box::new(e)], style()).as_bytes());
+    ExitCode::FAILURE
+}

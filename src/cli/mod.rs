@@ -1,0 +1,108 @@
+//! The command line's layer over the library: each command takes its parsed
+//! options, calls the phases and shows what they give — on standard output
+//! what was asked for, on standard error the diagnostics and summaries — and
+//! returns the exit status. It is the only module that prints; `src/main.rs`
+//! parses the arguments and runs [`run`] on a thread with a large stack.
+
+/// A line on standard error. A closed or full standard error is no reason to
+/// fail (or to panic, as `eprintln!` would): the line is dropped.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
+mod args;
+mod check;
+mod compile;
+mod console;
+mod fmt;
+mod plan;
+mod render;
+mod resequence;
+
+pub use args::{Cli, Command, Dot, Format, Rule};
+use plan::PlanOutput;
+use resequence::Reseq;
+use std::process::ExitCode;
+
+/// Run a command; its exit status.
+pub fn run(command: Command) -> ExitCode {
+    match command {
+        Command::Check { file, format } => check::check(&file, format),
+        Command::Fmt { file, check, write } => fmt::fmt(&file, check, write),
+        Command::Render { file, output } => render::render(&file, &output),
+        Command::Resequence {
+            file,
+            output,
+            count,
+            limit,
+            skip,
+            all,
+            best,
+            order,
+        } => resequence::resequence(
+            &file,
+            output.as_deref(),
+            Reseq {
+                count,
+                limit,
+                skip,
+                all,
+                best,
+                order,
+            },
+        ),
+        Command::Compile {
+            file,
+            output,
+            rate,
+            derivatives,
+        } => compile::compile(&file, output.as_deref(), rate, derivatives),
+        Command::Plan {
+            file,
+            format,
+            sequences,
+            limit,
+            skip,
+            all,
+            matrices,
+            tree,
+            tree_nodes,
+            dot,
+        } => plan::plan(
+            &file,
+            format,
+            PlanOutput {
+                sequences,
+                limit,
+                skip,
+                all,
+                matrices,
+                tree,
+                tree_nodes,
+                dot,
+            },
+        ),
+    }
+}
+
+/// Report a panic as an internal error (asmc::E9999) instead of a backtrace.
+pub fn report_panics() {
+    std::panic::set_hook(Box::new(|info| {
+        let location = info
+            .location()
+            .map_or(String::new(), |l| format!(" at {}:{}", l.file(), l.line()));
+        let message = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown cause".into());
+        say!("asmc::E9999\n\n  × internal error: {message}{location}");
+        say!(
+            "  help: this is a bug in asmc, not in your program; please report it with the file that caused it"
+        );
+    }));
+}

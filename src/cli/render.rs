@@ -1,0 +1,40 @@
+//! `asmc render`: the pictures written into a directory, whole or not at all.
+
+use super::args::Format;
+use super::console::{load, unwritten};
+use std::path::Path;
+use std::process::ExitCode;
+
+pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
+    let (file, compiled) = match load(path, Format::Human, crate::plan_and_compile) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let crate::Compiled {
+        model,
+        scene,
+        plan,
+        trajectory,
+    } = compiled;
+    let mut files: Vec<(String, Vec<u8>)> =
+        crate::emit::render::render(&model, &plan, &trajectory, &scene)
+            .into_iter()
+            .map(|(name, text)| (name, text.into_bytes()))
+            .collect();
+    files.push((
+        "scene.glb".into(),
+        crate::emit::gltf::glb(&model, &scene, &trajectory, 25.0),
+    ));
+    // Replaces only a directory of earlier pictures (its manifest says so).
+    if let Err(e) = crate::io::write_dir_atomic(dir, &files, "render") {
+        return unwritten(e);
+    }
+    let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
+    say!(
+        "{}: {} written to {}",
+        file.name,
+        names.join(", "),
+        dir.display()
+    );
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,128 @@
+//! `asmc resequence`: the chosen programs written into a directory, whole or not at all.
+
+use super::args::{Format, Rule};
+use super::console::{load, report, style, to_stdout, unwritten};
+use crate::diagnostics::{self, SourceFile};
+use crate::reseq::{self, Refused, Selection, Stopped};
+use num_bigint::BigUint;
+use std::io::{IsTerminal, Write};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// What `asmc resequence` writes.
+pub(super) struct Reseq {
+    pub count: bool,
+    pub limit: Option<u64>,
+    pub skip: String,
+    pub all: bool,
+    pub best: Option<u32>,
+    pub order: Option<Rule>,
+}
+
+pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
+    let (file, (model, plan)) = match load(path, Format::Human, |f| {
+        crate::plan(f).map(|(m, p, w)| ((m, p), w))
+    }) {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
+    let total = plan
+        .sequence_count()
+        .map_or("uncounted".to_string(), |c| c.to_string());
+    if options.count {
+        let Some(count) = plan.sequence_count() else {
+            say!("error: the feasible programs are too many to count (see the warning above)");
+            return ExitCode::FAILURE;
+        };
+        return match to_stdout(|w| writeln!(w, "{count}")) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(code) => code,
+        };
+    }
+    let Some(dir) = output else {
+        say!("error: `-o DIR` is needed to write programs");
+        return ExitCode::from(2);
+    };
+    let ast = match crate::syntax::parse(&file.text) {
+        Ok(ast) => ast,
+        Err(e) => return report(&file, &diagnostics::boxed(e), Format::Human),
+    };
+    let Ok(skip) = options.skip.parse::<BigUint>() else {
+        say!("error: `--skip {}` is not a whole number", options.skip);
+        return ExitCode::from(2);
+    };
+    let selection = Selection {
+        limit: options.limit,
+        skip,
+        all: options.all,
+        best: options.best,
+        larger_first: options.order == Some(Rule::LargerFirst),
+    };
+    let choice = match reseq::choose(&plan, &reseq::volumes(&model), &selection) {
+        Ok(choice) => choice,
+        Err(refused) => return refuse(refused),
+    };
+    let method = choice.method.clone();
+    // Check, compile and time every chosen program, on every core.
+    let interactive = std::io::stderr().is_terminal();
+    let progress = |n: usize| {
+        if interactive && n.is_multiple_of(10) {
+            let _ = write!(std::io::stderr(), "\r  {n} programs checked and compiled");
+        }
+    };
+    // The directory is claimed (locked, and checked to be replaceable) before
+    // any work; the programs go into it as they come.
+    let mut out = match crate::io::OutputDir::create(dir, "resequence") {
+        Ok(out) => out,
+        Err(e) => return unwritten(e),
+    };
+    let threads = reseq::workers();
+    let run = reseq::write_programs(&ast, &plan, choice, threads, &progress, &mut out, |o, f| {
+        // Feasible by the precedences, but not for this robot: reported, skipped.
+        let source = SourceFile::new(format!("sequence {}", o.number), f.text.clone());
+        let drawn = diagnostics::render(&source, &f.diagnostics, style());
+        let _ = std::io::stderr().write_all(drawn.as_bytes());
+    });
+    if interactive {
+        say!();
+    }
+    let written = match run {
+        Ok(written) => written,
+        // A worker that panicked has been reported by the hook; nothing is written.
+        Err(Stopped::Panicked) => return ExitCode::from(101),
+        Err(Stopped::Taking(e)) => return unwritten(e),
+    };
+    if let Err(e) = out.commit() {
+        return unwritten(e);
+    }
+    say!(
+        "{}: {written} of {total} feasible programs written to {}{}",
+        file.name,
+        dir.display(),
+        method.map_or(String::new(), |m| format!(" ({m})"))
+    );
+    ExitCode::SUCCESS
+}
+
+/// Say why no program is written.
+fn refuse(refused: Refused) -> ExitCode {
+    match refused {
+        Refused::TooMany { total, remaining } => {
+            match (total, remaining) {
+                (Some(total), Some(remaining)) => say!(
+                    "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
+                ),
+                _ => say!(
+                    "error: the assembly has too many feasible programs to count; writing them all would not end soon"
+                ),
+            }
+            say!(
+                "  help: choose a window with `--limit N` (and `--skip K`), `--best K`, or pass `--all`"
+            );
+        }
+        Refused::TooWide(parts) => say!(
+            "error: a piece of {parts} parts is too wide to count, so `--skip` cannot jump to its sequences"
+        ),
+    }
+    ExitCode::FAILURE
+}
