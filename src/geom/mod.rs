@@ -157,7 +157,6 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         Err(errors) => return (None, errors),
     };
     let mut errors = Vec::new();
-    let table_bounds = scene.table.bounds();
     for (i, task) in model.program.tasks.iter().enumerate() {
         let Some((span, claimed)) = task.ops.iter().find_map(|op| match &op.kind {
             OpKind::Place { supports, .. } => Some((op.span, supports.clone())),
@@ -165,126 +164,165 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         }) else {
             continue;
         };
-        let part = &scene.parts[i];
-        let name = &model.parts[i].name;
+        let placing = Placing {
+            part: &scene.parts[i],
+            name: &model.parts[i].name,
+            span,
+        };
         let Some(bounds) = scene.bounds[i] else {
             continue;
         };
-        // What is already there, in plan: the table and the parts placed before.
-        let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
-        let mut below: Vec<(Support, &Stack, &str)> = Vec::new();
-        if near(&table_bounds) {
-            below.push((Support::Table, &scene.table, &model.table.name));
-        }
-        for j in 0..i {
-            if near(&scene.bounds[j]) {
-                below.push((
-                    Support::Part(PartId(j)),
-                    &scene.parts[j],
-                    &model.parts[j].name,
-                ));
-            }
-        }
-        // Solids whose heights are apart (by more than the tolerance) share no
-        // volume and no face: the exact tests are skipped for them, as a column
-        // of parts, each near all those under it in plan, would test every pair.
-        // (A floating part is still measured against all of `below`.)
-        let z_meets = |b: Option<Aabb>| {
-            b.is_some_and(|o| {
-                o.min[2] <= bounds.max[2] + stack::Z_TOLERANCE
-                    && bounds.min[2] <= o.max[2] + stack::Z_TOLERANCE
-            })
-        };
-        let touches_in_z: Vec<bool> = below
-            .iter()
-            .map(|(s, _, _)| match s {
-                Support::Table => z_meets(table_bounds),
-                Support::Part(p) => z_meets(scene.bounds[p.0]),
-            })
-            .collect();
-        let near_in_z = || {
-            below
-                .iter()
-                .zip(&touches_in_z)
-                .filter(|(_, z)| **z)
-                .map(|(b, _)| b)
-        };
-        for (_, other, other_name) in near_in_z() {
-            let volume = query::overlap_volume(part, other);
+        let below = below(model, &scene, i, &bounds);
+        for b in below.iter().filter(|b| b.in_z) {
+            let volume = query::overlap_volume(placing.part, b.stack);
             if volume > query::VOLUME_TOLERANCE {
                 errors.push(GeomError::Interpenetrating {
-                    part: name.clone(),
-                    other: other_name.to_string(),
+                    part: placing.name.clone(),
+                    other: b.name.to_string(),
                     volume: format!("{} mm³", mm3(volume)),
                     span,
                 });
             }
         }
-        let touching: Vec<(Support, f64)> = near_in_z()
-            .map(|(s, other, _)| (*s, query::contact_area(part, other)))
+        let touching: Vec<(Support, f64)> = below
+            .iter()
+            .filter(|b| b.in_z)
+            .map(|b| (b.support, query::contact_area(placing.part, b.stack)))
             .filter(|(_, area)| *area > region::AREA_TOLERANCE)
             .collect();
-        let support_name = |s: Support| match s {
-            Support::Table => model.table.name.clone(),
-            Support::Part(p) => model.parts[p.0].name.clone(),
-        };
-        let support_stack = |s: Support| match s {
-            Support::Table => &scene.table,
-            Support::Part(p) => &scene.parts[p.0],
-        };
         if touching.is_empty() {
-            let nearest = below
-                .iter()
-                .filter_map(|(_, other, n)| query::gap_below(part, other).map(|g| (g, n)))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            let measured = match nearest {
-                Some((gap, n)) => format!("it is {} mm above `{n}`", mm(gap)),
-                None => "nothing is under it".to_string(),
-            };
-            errors.push(GeomError::Floating {
-                part: name.clone(),
-                measured,
-                span,
-                help: "lower the `place` pose so that the part's bottom lies on the top of its supports".into(),
-            });
+            errors.push(floating(&placing, &below));
             continue;
         }
-        for s in &claimed {
-            if touching.iter().any(|(t, _)| t == s) {
-                continue;
-            }
-            let other = support_stack(*s);
-            let measured = match query::gap_below(part, other) {
-                Some(gap) => format!("it is {} mm above it", mm(gap)),
-                None if query::footprints_overlap(&part.footprint(), &other.footprint()) => {
-                    "it is not above it".to_string()
-                }
-                None => "their footprints do not overlap".to_string(),
-            };
-            errors.push(GeomError::SupportNotTouching {
-                part: name.clone(),
-                support: support_name(*s),
-                measured,
-                span,
-                help: format!(
-                    "remove `{}` from the supports, or change the pose so that `{name}` rests on it",
-                    support_name(*s)
-                ),
-            });
-        }
-        for (t, area) in &touching {
-            if !claimed.contains(t) {
-                errors.push(GeomError::UnclaimedSupport {
-                    part: name.clone(),
-                    support: support_name(*t),
-                    area: format!("{} mm²", mm2(*area)),
-                    span,
-                    help: format!("add it: `place {name} on …, {}`", support_name(*t)),
-                });
-            }
-        }
+        claims(model, &scene, &placing, &claimed, &touching, &mut errors);
     }
     (Some(scene), errors)
+}
+
+/// The part being placed: its solid in its final pose, its name, the `place`.
+struct Placing<'s> {
+    part: &'s Stack,
+    name: &'s String,
+    span: Span,
+}
+
+/// What is already there under a part, in plan: the table or a part placed before.
+struct Below<'s> {
+    support: Support,
+    stack: &'s Stack,
+    name: &'s str,
+    /// Whether its heights meet the part's (within the tolerance).
+    in_z: bool,
+}
+
+/// The table and the parts placed before part `i` whose footprints' bounds
+/// meet its own. Solids whose heights are apart (by more than the tolerance)
+/// share no volume and no face: they are marked, and the exact tests skip
+/// them, as a column of parts, each near all those under it in plan, would
+/// test every pair. (A floating part is still measured against all of them.)
+fn below<'s>(model: &'s Model, scene: &'s Scene, i: usize, bounds: &Aabb) -> Vec<Below<'s>> {
+    let table_bounds = scene.table.bounds();
+    let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
+    let z_meets = |b: Option<Aabb>| {
+        b.is_some_and(|o| {
+            o.min[2] <= bounds.max[2] + stack::Z_TOLERANCE
+                && bounds.min[2] <= o.max[2] + stack::Z_TOLERANCE
+        })
+    };
+    let mut below = Vec::new();
+    if near(&table_bounds) {
+        below.push(Below {
+            support: Support::Table,
+            stack: &scene.table,
+            name: &model.table.name,
+            in_z: z_meets(table_bounds),
+        });
+    }
+    for j in 0..i {
+        if near(&scene.bounds[j]) {
+            below.push(Below {
+                support: Support::Part(PartId(j)),
+                stack: &scene.parts[j],
+                name: &model.parts[j].name,
+                in_z: z_meets(scene.bounds[j]),
+            });
+        }
+    }
+    below
+}
+
+/// A part that touches nothing: how far it is above the nearest thing under it.
+fn floating(placing: &Placing<'_>, below: &[Below<'_>]) -> GeomError {
+    let nearest = below
+        .iter()
+        .filter_map(|b| query::gap_below(placing.part, b.stack).map(|g| (g, b.name)))
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    let measured = match nearest {
+        Some((gap, n)) => format!("it is {} mm above `{n}`", mm(gap)),
+        None => "nothing is under it".to_string(),
+    };
+    GeomError::Floating {
+        part: placing.name.clone(),
+        measured,
+        span: placing.span,
+        help: "lower the `place` pose so that the part's bottom lies on the top of its supports"
+            .into(),
+    }
+}
+
+/// The supports the `place` claims against those the part touches (with the
+/// area of contact): a claimed one not touched, a touched one not claimed.
+fn claims(
+    model: &Model,
+    scene: &Scene,
+    placing: &Placing<'_>,
+    claimed: &[Support],
+    touching: &[(Support, f64)],
+    errors: &mut Vec<GeomError>,
+) {
+    let (part, name, span) = (placing.part, placing.name, placing.span);
+    let support_name = |s: Support| match s {
+        Support::Table => model.table.name.clone(),
+        Support::Part(p) => model.parts[p.0].name.clone(),
+    };
+    let support_stack = |s: Support| match s {
+        Support::Table => &scene.table,
+        Support::Part(p) => &scene.parts[p.0],
+    };
+    for s in claimed {
+        if touching.iter().any(|(t, _)| t == s) {
+            continue;
+        }
+        let other = support_stack(*s);
+        let measured = match query::gap_below(part, other) {
+            Some(gap) => format!("it is {} mm above it", mm(gap)),
+            None if query::footprints_overlap(&part.footprint(), &other.footprint()) => {
+                "it is not above it".to_string()
+            }
+            None => "their footprints do not overlap".to_string(),
+        };
+        errors.push(GeomError::SupportNotTouching {
+            part: name.clone(),
+            support: support_name(*s),
+            measured,
+            span,
+            help: format!(
+                "remove `{}` from the supports, or change the pose so that `{name}` rests on it",
+                support_name(*s)
+            ),
+        });
+    }
+    for (t, area) in touching {
+        if !claimed.contains(t) {
+            errors.push(GeomError::UnclaimedSupport {
+                part: name.clone(),
+                support: support_name(*t),
+                area: format!("{} mm²", mm2(*area)),
+                span,
+                help: format!("add it: `place {name} on …, {}`", support_name(*t)),
+            });
+        }
+    }
 }
 
 fn mm(metres: f64) -> String {

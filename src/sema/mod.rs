@@ -45,69 +45,13 @@ pub fn analyse(file: &File) -> Analysis {
     let mut errors = Vec::new();
     let units = units::Units::from_decl(file.units.as_ref(), &mut errors);
 
-    // Items, and the names they declare (parts and solids share one namespace).
-    let mut solids: HashMap<&str, &SolidDecl> = HashMap::new();
-    let mut parts: Vec<&PartDecl> = Vec::new();
-    let mut declared: HashMap<&str, Span> = HashMap::new();
-    let mut workcell: Option<&Workcell> = None;
-    let mut program: Option<&Program> = None;
-    for item in &file.items {
-        let name = match item {
-            Item::Solid(s) => &s.name,
-            Item::Part(p) => &p.name,
-            Item::Workcell(w) => {
-                match workcell {
-                    Some(first) => errors.push(SemaError::SecondItem {
-                        what: "workcell",
-                        span: w.name.span,
-                        first: first.name.span,
-                    }),
-                    None => workcell = Some(w),
-                }
-                continue;
-            }
-            Item::Program(p) => {
-                match program {
-                    Some(first) => errors.push(SemaError::SecondItem {
-                        what: "program",
-                        span: p.name.span,
-                        first: first.name.span,
-                    }),
-                    None => program = Some(p),
-                }
-                continue;
-            }
-        };
-        if let Some(&first) = declared.get(name.name.as_str()) {
-            errors.push(SemaError::Duplicate {
-                kind: if matches!(item, Item::Part(_)) {
-                    "part"
-                } else {
-                    "solid"
-                },
-                name: name.name.clone(),
-                span: name.span,
-                first,
-            });
-            // A part named like an earlier solid is still a part, so that the
-            // program's references to it do not each report it missing.
-            if let Item::Part(p) = item
-                && !parts.iter().any(|q| q.name.name == p.name.name)
-            {
-                solids.remove(p.name.name.as_str());
-                parts.push(p);
-            }
-            continue;
-        }
-        declared.insert(&name.name, name.span);
-        match item {
-            Item::Solid(s) => {
-                solids.insert(&s.name.name, s);
-            }
-            Item::Part(p) => parts.push(p),
-            _ => {}
-        }
-    }
+    let Declared {
+        solids,
+        parts,
+        names: declared,
+        workcell,
+        program,
+    } = declarations(file, &mut errors);
 
     let part_names = program::PartNames {
         index: parts
@@ -174,30 +118,9 @@ pub fn analyse(file: &File) -> Analysis {
 
     let failed = errors.iter().any(|e| !e.is_warning());
     let model = match (failed, cell, checked, program) {
-        (false, Some(cell), Some(checked), Some(prog)) => (|| {
-            let mut ordered = Vec::new();
-            for &i in &checked.order {
-                ordered.push(Part {
-                    name: part_names.names[i].to_string(),
-                    solid: shapes[i].clone()?,
-                    stock: *cell.stocks.get(part_names.names[i])?,
-                    span: parts[i].span,
-                });
-            }
-            Some(Model {
-                parts: ordered,
-                table: cell.table?,
-                robot: cell.robot?,
-                gripper: cell.gripper?,
-                program: model::Program {
-                    name: prog.name.name.clone(),
-                    cell: prog.cell.name.clone(),
-                    tasks: checked.tasks,
-                    span: prog.span,
-                    head: prog.name.span.to(prog.cell.span),
-                },
-            })
-        })(),
+        (false, Some(cell), Some(checked), Some(prog)) => {
+            assemble(&part_names, &parts, &shapes, cell, checked, prog)
+        }
         _ => None,
     };
     errors.sort_by_key(first_offset);
@@ -205,6 +128,123 @@ pub fn analyse(file: &File) -> Analysis {
         model,
         diagnostics: errors,
     }
+}
+
+/// The items of a file, and the names they declare (parts and solids share
+/// one namespace): duplicates and second workcells or programs reported.
+struct Declared<'f> {
+    solids: HashMap<&'f str, &'f SolidDecl>,
+    parts: Vec<&'f PartDecl>,
+    names: HashMap<&'f str, Span>,
+    workcell: Option<&'f Workcell>,
+    program: Option<&'f Program>,
+}
+
+fn declarations<'f>(file: &'f File, errors: &mut Vec<SemaError>) -> Declared<'f> {
+    let mut solids: HashMap<&str, &SolidDecl> = HashMap::new();
+    let mut parts: Vec<&PartDecl> = Vec::new();
+    let mut declared: HashMap<&str, Span> = HashMap::new();
+    let mut workcell: Option<&Workcell> = None;
+    let mut program: Option<&Program> = None;
+    for item in &file.items {
+        let name = match item {
+            Item::Solid(s) => &s.name,
+            Item::Part(p) => &p.name,
+            Item::Workcell(w) => {
+                match workcell {
+                    Some(first) => errors.push(SemaError::SecondItem {
+                        what: "workcell",
+                        span: w.name.span,
+                        first: first.name.span,
+                    }),
+                    None => workcell = Some(w),
+                }
+                continue;
+            }
+            Item::Program(p) => {
+                match program {
+                    Some(first) => errors.push(SemaError::SecondItem {
+                        what: "program",
+                        span: p.name.span,
+                        first: first.name.span,
+                    }),
+                    None => program = Some(p),
+                }
+                continue;
+            }
+        };
+        if let Some(&first) = declared.get(name.name.as_str()) {
+            errors.push(SemaError::Duplicate {
+                kind: if matches!(item, Item::Part(_)) {
+                    "part"
+                } else {
+                    "solid"
+                },
+                name: name.name.clone(),
+                span: name.span,
+                first,
+            });
+            // A part named like an earlier solid is still a part, so that the
+            // program's references to it do not each report it missing.
+            if let Item::Part(p) = item
+                && !parts.iter().any(|q| q.name.name == p.name.name)
+            {
+                solids.remove(p.name.name.as_str());
+                parts.push(p);
+            }
+            continue;
+        }
+        declared.insert(&name.name, name.span);
+        match item {
+            Item::Solid(s) => {
+                solids.insert(&s.name.name, s);
+            }
+            Item::Part(p) => parts.push(p),
+            _ => {}
+        }
+    }
+
+    Declared {
+        solids,
+        parts,
+        names: declared,
+        workcell,
+        program,
+    }
+}
+
+/// The model of a clean file: the parts in the taught order, with their
+/// solids and stocks, and the workcell; `None` if a piece is missing.
+fn assemble(
+    part_names: &program::PartNames<'_>,
+    parts: &[&PartDecl],
+    shapes: &[Option<model::Solid>],
+    cell: workcell::Cell<'_>,
+    checked: program::Checked,
+    prog: &Program,
+) -> Option<Model> {
+    let mut ordered = Vec::new();
+    for &i in &checked.order {
+        ordered.push(Part {
+            name: part_names.names[i].to_string(),
+            solid: shapes[i].clone()?,
+            stock: *cell.stocks.get(part_names.names[i])?,
+            span: parts[i].span,
+        });
+    }
+    Some(Model {
+        parts: ordered,
+        table: cell.table?,
+        robot: cell.robot?,
+        gripper: cell.gripper?,
+        program: model::Program {
+            name: prog.name.name.clone(),
+            cell: prog.cell.name.clone(),
+            tasks: checked.tasks,
+            span: prog.span,
+            head: prog.name.span.to(prog.cell.span),
+        },
+    })
 }
 
 /// The name of the workcell's (first) table.

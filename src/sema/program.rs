@@ -83,13 +83,15 @@ fn tilt_of(r: &Rotation) -> f64 {
 
 pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaError>) -> Checked {
     let n = cx.parts.names.len();
-    let mut state = vec![State::Waiting; n];
-    let mut order = Vec::new();
+    let mut walk = Walk {
+        cx,
+        state: vec![State::Waiting; n],
+        order: Vec::new(),
+        no_stock_reported: vec![false; n],
+        troubled: vec![false; n],
+    };
     let mut tasks = Vec::new();
     let mut labels: HashMap<&str, Span> = HashMap::new();
-    let mut no_stock_reported = vec![false; n];
-    // Parts an error was reported for: "never placed" would only repeat it.
-    let mut troubled = vec![false; n];
     for task in &program.tasks {
         if let Some(&first) = labels.get(task.label.name.as_str()) {
             errors.push(SemaError::Duplicate {
@@ -107,195 +109,10 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
             });
             continue;
         }
-        // After a name that does not resolve, what the gripper holds is a guess:
-        // gripper-state errors in the rest of the task would be cascades.
-        let mut poisoned = false;
-        let mut held: Option<Held> = None;
-        // The taught index of the part this task places.
-        let mut placed_here: Option<(PartId, Span)> = None;
-        let mut ops = Vec::new();
-        for op in &task.ops {
-            let Some(part) = resolve_part(op.kind.part(), cx, errors) else {
-                poisoned = true;
-                continue;
-            };
-            let op_errors = errors.len();
-            let name = cx.parts.names[part];
-            let holding = held.as_ref().filter(|h| h.part == part);
-            let kind = match &op.kind {
-                ast::OpKind::Pick { .. } => {
-                    match (state[part], &held) {
-                        (State::Placed { placed }, _) => errors.push(SemaError::AfterPlaced {
-                            part: name.to_string(),
-                            verb: "picked",
-                            span: op.span,
-                            placed,
-                        }),
-                        (State::Held { picked }, _) => errors.push(SemaError::PickedTwice {
-                            part: name.to_string(),
-                            span: op.span,
-                            first: picked,
-                            earlier: "already picked here",
-                            help: "the part is in the gripper already; remove this `pick`".into(),
-                        }),
-                        (State::Waiting, Some(other)) => errors.push(SemaError::PickWhileHolding {
-                            part: name.to_string(),
-                            held: cx.parts.names[other.part].to_string(),
-                            span: op.span,
-                            held_at: other.picked,
-                        }),
-                        (State::Waiting, None) => {
-                            let stock = cx.stocks.and_then(|stocks| stocks.get(name));
-                            if cx.stocks.is_some() && stock.is_none() && !no_stock_reported[part] {
-                                no_stock_reported[part] = true;
-                                errors.push(SemaError::NoStock {
-                                    part: name.to_string(),
-                                    span: op.span,
-                                    help: format!(
-                                        "say where it waits, in the workcell: `stock {name} at (x, y, z)`"
-                                    ),
-                                });
-                            }
-                            state[part] = State::Held { picked: op.span };
-                            held = Some(Held {
-                                part,
-                                picked: op.span,
-                                orientation: about(Dim::Z, stock.map_or(0.0, |s| s.yaw)),
-                            });
-                        }
-                    }
-                    OpKind::Pick
-                }
-                ast::OpKind::Move {
-                    via, to, linear, ..
-                } => {
-                    let mut to_si = pose(cx.units, to, errors);
-                    // A move keeps the part's turn: a target without a yaw has the held one.
-                    if to.yaw.is_none()
-                        && let Some(h) = holding
-                    {
-                        to_si.yaw = yaw_of(&h.orientation);
-                    }
-                    match holding {
-                        // A move keeps the part's turn; a yaw written on it must agree.
-                        Some(h) if to.yaw.is_some() => {
-                            check_yaw(name, "moved", h, to, to_si.yaw, errors)
-                        }
-                        Some(_) => {}
-                        None if poisoned => {}
-                        None => not_held(name, "moved", op.span, state[part], &held, cx, errors),
-                    }
-                    OpKind::Move {
-                        via: via.iter().map(|p| point(cx.units, p, errors)).collect(),
-                        to: to_si,
-                        linear: *linear,
-                    }
-                }
-                ast::OpKind::Rotate { angle, axis, .. } => {
-                    let angle_si = cx.units.si(angle, Kind::ANGLE, errors);
-                    let axis = Axis {
-                        dim: axis.dim,
-                        negative: axis.negative,
-                    };
-                    if let Some(robot) = cx.robot
-                        && !can_rotate(robot, axis.dim)
-                    {
-                        errors.push(cannot_rotate(robot, axis, op.span));
-                    }
-                    match held.as_mut().filter(|h| h.part == part) {
-                        Some(h) if angle_si.is_finite() => {
-                            let signed = if axis.negative { -angle_si } else { angle_si };
-                            h.orientation = compose(&about(axis.dim, signed), &h.orientation);
-                        }
-                        Some(_) => {}
-                        None if poisoned => {}
-                        None => not_held(name, "rotated", op.span, state[part], &held, cx, errors),
-                    }
-                    OpKind::Rotate {
-                        angle: angle_si,
-                        axis,
-                    }
-                }
-                ast::OpKind::Place {
-                    supports,
-                    at,
-                    along,
-                    compliance,
-                    ..
-                } => {
-                    let at_si = pose(cx.units, at, errors);
-                    let supports = check_supports(part, supports, &state, &order, cx, errors);
-                    match (state[part], held.as_ref().filter(|h| h.part == part)) {
-                        (State::Placed { placed }, _) => errors.push(SemaError::PlacedTwice {
-                            part: name.to_string(),
-                            span: op.span,
-                            first: placed,
-                        }),
-                        (_, None) if poisoned => {}
-                        (_, None) => {
-                            not_held(name, "placed", op.span, state[part], &held, cx, errors)
-                        }
-                        (_, Some(h)) => {
-                            check_upright(name, h, at, errors);
-                            check_yaw(name, "placed", h, at, at_si.yaw, errors);
-                            if let Some((_, first)) = placed_here {
-                                errors.push(SemaError::TaskPlacesTwo {
-                                    task: task.label.name.clone(),
-                                    span: op.span,
-                                    first,
-                                });
-                            } else {
-                                placed_here = Some((PartId(order.len()), op.span));
-                            }
-                            state[part] = State::Placed { placed: op.span };
-                            order.push(part);
-                            held = None;
-                        }
-                    }
-                    OpKind::Place {
-                        supports,
-                        at: at_si,
-                        along: along.map_or(Axis::NEG_Z, |a| Axis {
-                            dim: a.dim,
-                            negative: a.negative,
-                        }),
-                        compliance: *compliance,
-                    }
-                }
-            };
-            if errors.len() > op_errors || poisoned {
-                troubled[part] = true;
-            }
-            ops.push(Op {
-                kind,
-                span: op.span,
-            });
-        }
-        if let Some(h) = held.filter(|_| !poisoned) {
-            errors.push(SemaError::TaskEndsHolding {
-                task: task.label.name.clone(),
-                part: cx.parts.names[h.part].to_string(),
-                span: task.span,
-                picked: h.picked,
-            });
-            // Reported once: later tasks start with an empty gripper.
-            state[h.part] = State::Waiting;
-            troubled[h.part] = true;
-        }
-        // A task that places nothing has reported why: it ends holding the
-        // part, or it never held one.
-        if let Some((part, _)) = placed_here {
-            tasks.push(Task {
-                label: task.label.name.clone(),
-                description: task.description.as_ref().map(|d| d.value.clone()),
-                part,
-                ops,
-                span: task.span,
-            });
-        }
+        tasks.extend(walk.task(task, errors));
     }
-    for (part, s) in state.iter().enumerate() {
-        if !matches!(s, State::Placed { .. }) && !troubled[part] {
+    for (part, s) in walk.state.iter().enumerate() {
+        if !matches!(s, State::Placed { .. }) && !walk.troubled[part] {
             errors.push(SemaError::NeverPlaced {
                 part: cx.parts.names[part].to_string(),
                 span: cx.parts.spans[part],
@@ -306,7 +123,279 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
             });
         }
     }
-    Checked { order, tasks }
+    Checked {
+        order: walk.order,
+        tasks,
+    }
+}
+
+/// The walk over the program's operations: where each part is.
+struct Walk<'c, 'a> {
+    cx: &'c Context<'a>,
+    state: Vec<State>,
+    /// The parts placed so far, in order.
+    order: Vec<usize>,
+    no_stock_reported: Vec<bool>,
+    /// Parts an error was reported for: "never placed" would only repeat it.
+    troubled: Vec<bool>,
+}
+
+/// Where a task is: what the gripper holds, what the task has placed.
+struct InTask<'t> {
+    task: &'t ast::Task,
+    /// After a name that does not resolve, what the gripper holds is a guess:
+    /// gripper-state errors in the rest of the task would be cascades.
+    poisoned: bool,
+    held: Option<Held>,
+    /// The part this task places (its place in the taught order) and where.
+    placed_here: Option<(PartId, Span)>,
+}
+
+impl Walk<'_, '_> {
+    /// Check a task's operations; the task, when it places a part.
+    fn task(&mut self, task: &ast::Task, errors: &mut Vec<SemaError>) -> Option<Task> {
+        let mut t = InTask {
+            task,
+            poisoned: false,
+            held: None,
+            placed_here: None,
+        };
+        let mut ops = Vec::new();
+        for op in &task.ops {
+            let Some(part) = resolve_part(op.kind.part(), self.cx, errors) else {
+                t.poisoned = true;
+                continue;
+            };
+            let op_errors = errors.len();
+            let kind = self.op(op, part, &mut t, errors);
+            if errors.len() > op_errors || t.poisoned {
+                self.troubled[part] = true;
+            }
+            ops.push(Op {
+                kind,
+                span: op.span,
+            });
+        }
+        if let Some(h) = t.held.filter(|_| !t.poisoned) {
+            errors.push(SemaError::TaskEndsHolding {
+                task: task.label.name.clone(),
+                part: self.cx.parts.names[h.part].to_string(),
+                span: task.span,
+                picked: h.picked,
+            });
+            // Reported once: later tasks start with an empty gripper.
+            self.state[h.part] = State::Waiting;
+            self.troubled[h.part] = true;
+        }
+        // A task that places nothing has reported why: it ends holding the
+        // part, or it never held one.
+        let (part, _) = t.placed_here?;
+        Some(Task {
+            label: task.label.name.clone(),
+            description: task.description.as_ref().map(|d| d.value.clone()),
+            part,
+            ops,
+            span: task.span,
+        })
+    }
+
+    /// Check one operation on `part`; the operation in SI units.
+    fn op(
+        &mut self,
+        op: &ast::Operation,
+        part: usize,
+        t: &mut InTask<'_>,
+        errors: &mut Vec<SemaError>,
+    ) -> OpKind {
+        let cx = self.cx;
+        let name = cx.parts.names[part];
+        match &op.kind {
+            ast::OpKind::Pick { .. } => {
+                self.pick(part, op.span, t, errors);
+                OpKind::Pick
+            }
+            ast::OpKind::Move {
+                via, to, linear, ..
+            } => {
+                let holding = t.held.as_ref().filter(|h| h.part == part);
+                let mut to_si = pose(cx.units, to, errors);
+                // A move keeps the part's turn: a target without a yaw has the held one.
+                if to.yaw.is_none()
+                    && let Some(h) = holding
+                {
+                    to_si.yaw = yaw_of(&h.orientation);
+                }
+                match holding {
+                    // A move keeps the part's turn; a yaw written on it must agree.
+                    Some(h) if to.yaw.is_some() => {
+                        check_yaw(name, "moved", h, to, to_si.yaw, errors)
+                    }
+                    Some(_) => {}
+                    None if t.poisoned => {}
+                    None => not_held(
+                        name,
+                        "moved",
+                        op.span,
+                        self.state[part],
+                        &t.held,
+                        cx,
+                        errors,
+                    ),
+                }
+                OpKind::Move {
+                    via: via.iter().map(|p| point(cx.units, p, errors)).collect(),
+                    to: to_si,
+                    linear: *linear,
+                }
+            }
+            ast::OpKind::Rotate { angle, axis, .. } => {
+                let angle_si = cx.units.si(angle, Kind::ANGLE, errors);
+                let axis = Axis {
+                    dim: axis.dim,
+                    negative: axis.negative,
+                };
+                if let Some(robot) = cx.robot
+                    && !can_rotate(robot, axis.dim)
+                {
+                    errors.push(cannot_rotate(robot, axis, op.span));
+                }
+                match t.held.as_mut().filter(|h| h.part == part) {
+                    Some(h) if angle_si.is_finite() => {
+                        let signed = if axis.negative { -angle_si } else { angle_si };
+                        h.orientation = compose(&about(axis.dim, signed), &h.orientation);
+                    }
+                    Some(_) => {}
+                    None if t.poisoned => {}
+                    None => not_held(
+                        name,
+                        "rotated",
+                        op.span,
+                        self.state[part],
+                        &t.held,
+                        cx,
+                        errors,
+                    ),
+                }
+                OpKind::Rotate {
+                    angle: angle_si,
+                    axis,
+                }
+            }
+            ast::OpKind::Place {
+                supports,
+                at,
+                along,
+                compliance,
+                ..
+            } => {
+                let at_si = pose(cx.units, at, errors);
+                let supports = check_supports(part, supports, &self.state, &self.order, cx, errors);
+                self.place(op.span, part, at, at_si.yaw, t, errors);
+                OpKind::Place {
+                    supports,
+                    at: at_si,
+                    along: along.map_or(Axis::NEG_Z, |a| Axis {
+                        dim: a.dim,
+                        negative: a.negative,
+                    }),
+                    compliance: *compliance,
+                }
+            }
+        }
+    }
+
+    /// `pick`: the part must wait in its stock and the gripper be empty.
+    fn pick(&mut self, part: usize, span: Span, t: &mut InTask<'_>, errors: &mut Vec<SemaError>) {
+        let cx = self.cx;
+        let name = cx.parts.names[part];
+        match (self.state[part], &t.held) {
+            (State::Placed { placed }, _) => errors.push(SemaError::AfterPlaced {
+                part: name.to_string(),
+                verb: "picked",
+                span,
+                placed,
+            }),
+            (State::Held { picked }, _) => errors.push(SemaError::PickedTwice {
+                part: name.to_string(),
+                span,
+                first: picked,
+                earlier: "already picked here",
+                help: "the part is in the gripper already; remove this `pick`".into(),
+            }),
+            (State::Waiting, Some(other)) => errors.push(SemaError::PickWhileHolding {
+                part: name.to_string(),
+                held: cx.parts.names[other.part].to_string(),
+                span,
+                held_at: other.picked,
+            }),
+            (State::Waiting, None) => {
+                let stock = cx.stocks.and_then(|stocks| stocks.get(name));
+                if cx.stocks.is_some() && stock.is_none() && !self.no_stock_reported[part] {
+                    self.no_stock_reported[part] = true;
+                    errors.push(SemaError::NoStock {
+                        part: name.to_string(),
+                        span,
+                        help: format!(
+                            "say where it waits, in the workcell: `stock {name} at (x, y, z)`"
+                        ),
+                    });
+                }
+                self.state[part] = State::Held { picked: span };
+                t.held = Some(Held {
+                    part,
+                    picked: span,
+                    orientation: about(Dim::Z, stock.map_or(0.0, |s| s.yaw)),
+                });
+            }
+        }
+    }
+
+    /// `place`: the part must be held, upright, at its held turn, and be the
+    /// task's only placement.
+    fn place(
+        &mut self,
+        span: Span,
+        part: usize,
+        at: &ast::Pose,
+        yaw: f64,
+        t: &mut InTask<'_>,
+        errors: &mut Vec<SemaError>,
+    ) {
+        let name = self.cx.parts.names[part];
+        match (self.state[part], t.held.as_ref().filter(|h| h.part == part)) {
+            (State::Placed { placed }, _) => errors.push(SemaError::PlacedTwice {
+                part: name.to_string(),
+                span,
+                first: placed,
+            }),
+            (_, None) if t.poisoned => {}
+            (_, None) => not_held(
+                name,
+                "placed",
+                span,
+                self.state[part],
+                &t.held,
+                self.cx,
+                errors,
+            ),
+            (_, Some(h)) => {
+                check_upright(name, h, at, errors);
+                check_yaw(name, "placed", h, at, yaw, errors);
+                if let Some((_, first)) = t.placed_here {
+                    errors.push(SemaError::TaskPlacesTwo {
+                        task: t.task.label.name.clone(),
+                        span,
+                        first,
+                    });
+                } else {
+                    t.placed_here = Some((PartId(self.order.len()), span));
+                }
+                self.state[part] = State::Placed { placed: span };
+                self.order.push(part);
+                t.held = None;
+            }
+        }
+    }
 }
 
 fn resolve_part(
