@@ -17,7 +17,7 @@ pub mod kin;
 pub mod plan;
 pub mod reseq;
 pub mod sema;
-pub mod suggest;
+pub(crate) mod suggest;
 pub mod syntax;
 pub mod traj;
 

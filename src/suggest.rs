@@ -95,15 +95,15 @@ fn bounded_distance(a: &[char], b: &[char], limit: usize) -> usize {
     row[b.len()]
 }
 
-/// Levenshtein distance over chars.
-pub fn distance(a: &str, b: &str) -> usize {
-    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
-    bounded_distance(&a, &b, usize::MAX)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Levenshtein distance over chars.
+    fn distance(a: &str, b: &str) -> usize {
+        let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+        bounded_distance(&a, &b, usize::MAX)
+    }
 
     #[test]
     fn distances() {

@@ -2,7 +2,7 @@
 //! example and for generated trees, and `fmt` is idempotent.
 
 use asmc::syntax::ast::*;
-use asmc::syntax::{parse, print};
+use asmc::syntax::{eq_ignoring_spans, parse, print};
 use proptest::prelude::*;
 
 const EXAMPLES: [&str; 5] = [
@@ -25,7 +25,11 @@ fn examples_are_canonical_and_round_trip() {
         let ast = parse(&text).unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let printed = print(&ast);
         assert_eq!(printed, text, "{name} is not in canonical form");
-        assert_eq!(parse(&printed).expect("reparses"), ast, "{name}");
+        let again = parse(&printed).expect("reparses");
+        assert!(
+            eq_ignoring_spans(&again, &ast),
+            "{name}: {again:#?}\nis not\n{ast:#?}"
+        );
     }
 }
 
@@ -533,7 +537,10 @@ proptest! {
     fn parse_print_is_identity(ast in file()) {
         let text = print(&ast);
         let reparsed = parse(&text).map_err(|e| TestCaseError::fail(format!("{e:?}\n{text}")))?;
-        prop_assert_eq!(&reparsed, &ast, "printed:\n{}", text);
+        prop_assert!(
+            eq_ignoring_spans(&reparsed, &ast),
+            "printed:\n{}\nreparsed: {:#?}\ngenerated: {:#?}", text, reparsed, ast
+        );
         prop_assert_eq!(print(&reparsed), text);
     }
 }

@@ -8,6 +8,9 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     if let Ok(ast) = asmc::syntax::parse(text) {
         let printed = asmc::syntax::print(&ast);
         let again = asmc::syntax::parse(&printed).expect("the printer's output parses");
-        assert_eq!(again, ast, "parse(print(ast)) == ast");
+        assert!(
+            asmc::syntax::eq_ignoring_spans(&again, &ast),
+            "parse(print(ast)) is ast but for its spans:\n{again:#?}\n{ast:#?}"
+        );
     }
 });

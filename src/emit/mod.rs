@@ -2,5 +2,5 @@
 
 pub mod gltf;
 pub mod render;
-pub mod svg;
+pub(crate) mod svg;
 pub mod trajectory;

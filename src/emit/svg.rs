@@ -146,12 +146,6 @@ impl Svg {
         writeln!(self.out, ">{}</{tag}>", escape(text)).ok();
     }
 
-    /// A comment (`--` is not allowed inside one and is dropped).
-    pub fn comment(&mut self, text: &str) {
-        self.indent();
-        writeln!(self.out, "<!-- {} -->", escape(&text.replace("--", ""))).ok();
-    }
-
     /// The document, every open element closed.
     pub fn finish(mut self) -> String {
         while !self.open.is_empty() {

@@ -8,10 +8,10 @@
 
 pub mod broad;
 pub mod build;
-pub mod error;
+pub(crate) mod error;
 pub mod query;
 pub mod region;
-pub mod stack;
+pub(crate) mod stack;
 
 pub use error::GeomError;
 pub use region::Region;

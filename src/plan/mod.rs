@@ -8,11 +8,11 @@
 
 pub mod count;
 pub mod enumerate;
-pub mod error;
-pub mod graph;
-pub mod matrices;
+pub(crate) mod error;
+pub(crate) mod graph;
+pub(crate) mod matrices;
 pub mod poset;
-pub mod report;
+pub(crate) mod report;
 pub mod sop;
 
 pub use error::PlanError;

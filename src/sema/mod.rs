@@ -5,7 +5,7 @@
 //! what each part rests on). All problems are reported at once, each with a
 //! stable code (`asmc::E01xx`, warnings `asmc::W01xx`).
 
-pub mod error;
+pub(crate) mod error;
 pub mod model;
 mod program;
 mod solids;

@@ -2,20 +2,21 @@
 //!
 //! The grammar is `grammar/asm.pest`. [`parse`] builds a [`ast::File`] with a
 //! span on every node or returns every syntax diagnostic (`asmc::E00xx`);
-//! [`print()`] gives the canonical text, and `parse(print(f)) == f`.
+//! [`print()`] gives the canonical text, and `parse(print(f))` is `f` but for
+//! its spans ([`eq_ignoring_spans`]).
 
 mod args;
 pub mod ast;
 mod children;
 mod comments;
-pub mod error;
+pub(crate) mod error;
 mod grammar;
 mod limits;
 mod parser;
-pub mod printer;
+pub(crate) mod printer;
 mod span;
 
 pub use error::SyntaxError;
 pub use parser::parse;
 pub use printer::print;
-pub use span::Span;
+pub use span::{Span, eq_ignoring_spans};

@@ -4,10 +4,10 @@ use std::fmt;
 
 /// A half-open byte range `start..end` into the source a node was parsed from.
 ///
-/// Spans are metadata: two nodes that differ only in where they were written
-/// are the same program, so `Span`'s equality is always true and its hash
-/// empty. Compare [`Span::start`] and [`Span::end`] to compare locations.
-#[derive(Clone, Copy, Default)]
+/// Two spans are equal when they cover the same bytes. Two trees that differ
+/// only in where they were written are the same program: compare them with
+/// [`eq_ignoring_spans`] (the printer's round trip `parse(print(ast)) == ast`).
+#[derive(Clone, Copy, Default, Hash)]
 pub struct Span {
     pub start: u32,
     pub end: u32,
@@ -55,20 +55,35 @@ impl Span {
     }
 }
 
-fn clamp(offset: usize) -> u32 {
-    u32::try_from(offset).unwrap_or(u32::MAX - 1)
+thread_local! {
+    /// Set while [`eq_ignoring_spans`] compares, on its thread only.
+    static IGNORING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 impl PartialEq for Span {
-    fn eq(&self, _: &Span) -> bool {
-        true
+    fn eq(&self, other: &Span) -> bool {
+        (self.start == other.start && self.end == other.end) || IGNORING.with(|i| i.get())
     }
 }
 
 impl Eq for Span {}
 
-impl std::hash::Hash for Span {
-    fn hash<H: std::hash::Hasher>(&self, _: &mut H) {}
+/// `a == b` with every span inside them taken as equal: whether two trees
+/// are the same program, wherever their nodes were written. (Nothing is
+/// hashed meanwhile, so `Span`'s hash, by its bytes, stays consistent.)
+pub fn eq_ignoring_spans<T: PartialEq + ?Sized>(a: &T, b: &T) -> bool {
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            IGNORING.with(|i| i.set(self.0));
+        }
+    }
+    let _restore = Restore(IGNORING.with(|i| i.replace(true)));
+    a == b
+}
+
+fn clamp(offset: usize) -> u32 {
+    u32::try_from(offset).unwrap_or(u32::MAX - 1)
 }
 
 impl fmt::Debug for Span {
@@ -93,5 +108,21 @@ impl From<Span> for miette::SourceSpan {
 impl From<pest::Span<'_>> for Span {
     fn from(span: pest::Span<'_>) -> Span {
         Span::new(span.start(), span.end())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spans_are_equal_by_their_bytes_unless_ignored() {
+        let (a, b) = (Span::new(3, 7), Span::new(10, 14));
+        assert_ne!(a, b);
+        assert_eq!(a, Span::new(3, 7));
+        assert!(eq_ignoring_spans(&(a, 1), &(b, 1)));
+        assert!(!eq_ignoring_spans(&(a, 1), &(b, 2)));
+        // Only for the comparison: afterwards spans are compared again.
+        assert_ne!(a, b);
     }
 }

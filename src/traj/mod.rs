@@ -2,8 +2,8 @@
 //! rest to rest, all joints synchronized, time-optimal under the joints'
 //! limits; sampled at a controller rate.
 
-pub mod error;
-pub mod lower;
+pub(crate) mod error;
+pub(crate) mod lower;
 pub mod profile;
 
 pub use error::KinError;
