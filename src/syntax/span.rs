@@ -7,7 +7,7 @@ use std::fmt;
 /// Two spans are equal when they cover the same bytes. Two trees that differ
 /// only in where they were written are the same program: compare them with
 /// [`eq_ignoring_spans`] (the printer's round trip `parse(print(ast)) == ast`).
-#[derive(Clone, Copy, Default, Hash)]
+#[derive(Clone, Copy, Default)]
 pub struct Span {
     pub start: u32,
     pub end: u32,
@@ -67,6 +67,13 @@ impl PartialEq for Span {
 }
 
 impl Eq for Span {}
+
+/// By the bytes covered, as equality outside [`eq_ignoring_spans`].
+impl std::hash::Hash for Span {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        (self.start, self.end).hash(state);
+    }
+}
 
 /// `a == b` with every span inside them taken as equal: whether two trees
 /// are the same program, wherever their nodes were written. (Nothing is
