@@ -3,5 +3,5 @@
 pub mod gltf;
 pub mod render;
 pub mod steps;
-pub mod svg;
+pub(crate) mod svg;
 pub mod trajectory;

@@ -1,22 +1,17 @@
 //! The motion steps of a program (`asmc compile --emit steps`), as text for a
 //! reader and as JSON for tools: what the robot will do, before any joint.
 
+use crate::base::{self, number};
 use crate::diagnostics::SourceFile;
 use crate::kin::ToolPose;
 use crate::sema::model::Model;
-use crate::syntax::printer::number;
 use crate::traj::steps::{GripperEvent, PathKind, Step};
 use serde::Serialize;
 use std::fmt::Write;
 
 /// A length in metres as millimetres, to the micrometre.
 fn mm(metres: f64) -> String {
-    number((metres * 1e6).round() / 1e3)
-}
-
-/// An angle in radians as degrees, to the thousandth.
-fn deg(radians: f64) -> String {
-    number((radians.to_degrees() * 1e3).round() / 1e3)
+    base::mm(metres, 3)
 }
 
 fn path_text(path: PathKind) -> String {
@@ -38,9 +33,9 @@ fn target_text(step: &Step) -> String {
     };
     match ToolPose::upright(&step.target) {
         Some(t) => format!(
-            "{at} ({}) mm, yaw {} deg",
+            "{at} ({}) mm, yaw {}",
             t.position.map(mm).join(", "),
-            deg(t.yaw)
+            base::deg(t.yaw, 3)
         ),
         None => format!("{at} a tilted pose"),
     }

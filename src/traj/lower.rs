@@ -17,12 +17,9 @@ use super::profile::{Limits, Profile, min_time};
 use super::solve::{self, Solution};
 use super::steps::{self, PathKind, Step};
 use super::{Motion, Segment, Trajectory, joint_limits, joint_motion};
+use crate::base::{self, JointKind};
 use crate::geom::Scene;
-use crate::sema::model::{JointKind, Model, Robot};
-use crate::syntax::printer;
-
-pub use super::solve::SINGULAR_REACH;
-pub use super::steps::{CLEARANCE, COMPLIANT_SCALE, COMPLIANT_STRETCH, SIDE_APPROACH};
+use crate::sema::model::{Model, Robot};
 
 /// The compiled program, and the warnings met on the way.
 pub struct Compiled {
@@ -217,14 +214,11 @@ fn collision_error(model: &Model, trajectory: &Trajectory, hit: Collision) -> Ki
 }
 
 pub(crate) fn mm(metres: f64) -> String {
-    printer::number((metres * 1e3 * 1e3).round() / 1e3)
+    base::mm(metres, 3)
 }
 
 pub(crate) fn deg(radians: f64) -> String {
-    format!(
-        "{} deg",
-        printer::number((radians.to_degrees() * 1e3).round() / 1e3)
-    )
+    base::deg(radians, 3)
 }
 
 pub(crate) fn joint_value(kind: JointKind, value: f64) -> String {

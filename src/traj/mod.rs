@@ -3,8 +3,8 @@
 //! limits; sampled at a controller rate.
 
 pub mod collide;
-pub mod error;
-pub mod lower;
+pub(crate) mod error;
+pub(crate) mod lower;
 pub mod profile;
 pub mod solve;
 pub mod steps;
