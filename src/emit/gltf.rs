@@ -242,7 +242,7 @@ fn part_track(
     let mut translation = Vec::with_capacity(samples.len() * 3);
     let mut rotation = Vec::with_capacity(samples.len() * 4);
     for (s, tool) in samples.iter().zip(tools) {
-        let step = trajectory.step_of(&trajectory.segments[s.segment]);
+        let step = trajectory.step_at(s);
         let pose = if step.carried == Some(PartId(k)) {
             released = true;
             shape.held_at(tool.position, tool.yaw)

@@ -81,6 +81,11 @@ impl Trajectory {
         &self.steps[segment.step]
     }
 
+    /// The step a sample falls in.
+    pub fn step_at(&self, sample: &Sample) -> &steps::Step {
+        self.step_of(&self.segments[sample.segment])
+    }
+
     /// The cycle time of each task, in order: `(label, seconds)`.
     pub fn task_times(&self) -> Vec<(String, f64)> {
         let mut out: Vec<(String, f64)> = Vec::new();

@@ -68,8 +68,9 @@ pub fn joints_svg(trajectory: &Trajectory) -> String {
     let span_t = if duration > 0.0 { duration } else { 1.0 };
     let height = TOP + joints.len() as f64 * BLOCK + 10.0;
     // Where the task changes: (index of the first sample of the new task).
+    let task = |i: usize| trajectory.step_at(&samples[i]).task;
     let changes: Vec<usize> = (1..samples.len())
-        .filter(|&i| samples[i].task != samples[i - 1].task)
+        .filter(|&i| task(i) != task(i - 1))
         .collect();
     let t_step = svg::nice_step(span_t, 12.0);
 
