@@ -505,12 +505,12 @@ fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
         }
         match format {
             Format::Json => {
-                let json = serde_json::to_string_pretty(&report::json(&plan, out.matrices))
-                    .unwrap_or_default();
-                writeln!(w, "{json}")?;
+                // Streamed: `--matrices` on 10⁵ parts is 10¹⁰ cells.
+                serde_json::to_writer_pretty(&mut *w, &report::json(&plan, out.matrices))?;
+                writeln!(w)?;
             }
             Format::Human => {
-                w.write_all(report::text(&plan, out.matrices).as_bytes())?;
+                report::write_text(w, &plan, out.matrices)?;
                 if out.tree {
                     writeln!(w)?;
                     w.write_all(

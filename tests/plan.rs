@@ -30,11 +30,36 @@ fn sequences(plan: &Plan) -> Vec<String> {
     out
 }
 
+/// IM as rows of cells, read through its row iterators; each cell also read
+/// by itself must agree.
+fn im_rows(p: &asmc::plan::Plan) -> Vec<Vec<i8>> {
+    let m = &p.matrices;
+    let rows: Vec<Vec<i8>> = (0..=m.parts()).map(|i| m.im_row(i).collect()).collect();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            assert_eq!(m.im(i, j), v, "IM({i}, {j})");
+        }
+    }
+    rows
+}
+
+/// CM as rows, as [`im_rows`].
+fn cm_rows(p: &asmc::plan::Plan) -> Vec<Vec<i8>> {
+    let m = &p.matrices;
+    let rows: Vec<Vec<i8>> = (0..=m.parts()).map(|i| m.cm_row(i).collect()).collect();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            assert_eq!(m.cm(i, j), v, "CM({i}, {j})");
+        }
+    }
+    rows
+}
+
 #[test]
 fn sample4_matches_figure_5_3() {
     let p = plan("sample4");
     assert_eq!(
-        p.matrices.im,
+        im_rows(&p),
         vec![
             vec![-9, -1, -1, -1, -1],
             vec![-9, -9, 0, 1, 0],
@@ -44,7 +69,7 @@ fn sample4_matches_figure_5_3() {
         ]
     );
     assert_eq!(
-        p.matrices.cm,
+        cm_rows(&p),
         vec![
             vec![-9, 3, 3, 2, 2],
             vec![-9, -9, 0, 3, 0],
@@ -92,8 +117,8 @@ fn random8_matches_figure_6_5() {
         vec![-9, -9, -9, -9, -9, -9, -9, -9, 3],
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9],
     ];
-    assert_eq!(p.matrices.im, im);
-    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(im_rows(&p), im);
+    assert_eq!(cm_rows(&p), cm);
     assert_eq!(p.matrices.geometric_checks, 16);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(48u32)));
 }
@@ -144,8 +169,8 @@ fn pendulum_matches_figure_6_10() {
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, 3],
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, -9],
     ];
-    assert_eq!(p.matrices.im, im);
-    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(im_rows(&p), im);
+    assert_eq!(cm_rows(&p), cm);
     assert_eq!(p.matrices.geometric_checks, 30);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(840u32)));
 }

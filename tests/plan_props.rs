@@ -180,8 +180,53 @@ proptest! {
         let (im, cm, checks) = algorithm_5_2(n, &hit);
         prop_assert_eq!(m.geometric_checks, checks);
         for j in 1..=n {
-            prop_assert_eq!(&m.im[j][1..], &im[j][1..], "IM row {}", j);
-            prop_assert_eq!(&m.cm[j][1..], &cm[j][1..], "CM row {}", j);
+            let (im_row, cm_row): (Vec<i8>, Vec<i8>) = (m.im_row(j).collect(), m.cm_row(j).collect());
+            prop_assert_eq!(&im_row[1..], &im[j][1..], "IM row {}", j);
+            prop_assert_eq!(&cm_row[1..], &cm[j][1..], "CM row {}", j);
+            for g in 1..=n {
+                prop_assert_eq!(m.im(j, g), im[j][g], "IM({}, {})", j, g);
+                prop_assert_eq!(m.cm(j, g), cm[j][g], "CM({}, {})", j, g);
+            }
+        }
+    }
+
+    /// With candidates (as from the broad phase: every pair that can hit, and
+    /// some that cannot), only candidates not deduced are checked, yet the
+    /// cells and the number of checks are the diagonal order's: a pair neither
+    /// deduced nor a candidate counts as a check that missed.
+    #[test]
+    fn candidates_only_give_the_matrices_of_algorithm_5_2(
+        n in 1usize..=24,
+        coins in prop::collection::vec(0u8..100, 24 * 24),
+        density in 5u8..60,
+        extra in 0u8..40,
+    ) {
+        let hit = |i: usize, j: usize| coins[i * 24 + j] < density;
+        let candidate = |i: usize, j: usize| coins[i * 24 + j] < density + extra;
+        let asked = std::cell::Cell::new(0);
+        let m = asmc::plan::Matrices::deduce_among(
+            n,
+            true,
+            |i, from| (from..n).find(|&g| candidate(i, g)),
+            |i, j| {
+                assert!(candidate(i, j), "({i}, {j}) is not a candidate");
+                asked.set(asked.get() + 1);
+                hit(i, j)
+            },
+            usize::MAX,
+        )
+        .expect("no limit");
+        let (im, cm, checks) = algorithm_5_2(n, &hit);
+        prop_assert_eq!(m.geometric_checks, checks);
+        let pairs = (1..=n).flat_map(|j| (j + 1..=n).map(move |g| (j, g)));
+        let checked_candidates = pairs
+            .filter(|&(j, g)| cm[j][g] != 2 && candidate(j - 1, g - 1))
+            .count();
+        prop_assert_eq!(asked.get(), checked_candidates);
+        for j in 1..=n {
+            let (im_row, cm_row): (Vec<i8>, Vec<i8>) = (m.im_row(j).collect(), m.cm_row(j).collect());
+            prop_assert_eq!(&im_row[1..], &im[j][1..], "IM row {}", j);
+            prop_assert_eq!(&cm_row[1..], &cm[j][1..], "CM row {}", j);
         }
     }
 }

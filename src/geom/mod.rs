@@ -115,14 +115,24 @@ impl Scene {
         query::footprints_overlap(&self.footprints[i.0], &self.footprints[j.0])
     }
 
-    /// Every pair of parts whose footprints overlap, found through the broad phase.
-    pub fn overlapping_footprints(&self) -> Vec<(PartId, PartId)> {
-        let rects: Vec<region::Rect> = self
-            .bounds
+    /// The footprint boxes of the parts, in the taught order (an empty part's
+    /// overlaps nothing).
+    fn footprint_boxes(&self) -> Vec<region::Rect> {
+        self.bounds
             .iter()
             .map(|b| b.map_or(EMPTY_RECT, |b| b.footprint()))
-            .collect();
-        broad::overlapping_pairs(&rects)
+            .collect()
+    }
+
+    /// The parts' footprint boxes in a grid, for the planner's row by row
+    /// queries of the parts whose footprints may overlap a part's.
+    pub fn footprint_grid(&self) -> broad::Grid {
+        broad::Grid::new(&self.footprint_boxes())
+    }
+
+    /// Every pair of parts whose footprints overlap, found through the broad phase.
+    pub fn overlapping_footprints(&self) -> Vec<(PartId, PartId)> {
+        broad::overlapping_pairs(&self.footprint_boxes())
             .into_iter()
             .map(|(i, j)| (PartId(i), PartId(j)))
             .filter(|&(i, j)| self.footprints_overlap(i, j))

@@ -69,20 +69,15 @@ fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint)
     if n <= 1 {
         return Ok((BigUint::one(), BigUint::from(n as u32 + 1)));
     }
-    let (below, above) = closure(poset);
-    let cut: Vec<bool> = (0..n)
-        .map(|x| below[x].len() + above[x].len() == n - 1)
-        .collect();
-    if !cut.iter().any(|&c| c) {
+    let Some((cut, rank)) = cuts(poset) else {
         *largest = (*largest).max(n);
         return count_connected(poset).ok_or(TooWide(n));
-    }
+    };
     // Each element's place in the sum: how many cut elements lie below it;
     // a cut element is a piece of its own, after the pieces below it.
-    let rank = |x: usize| below[x].iter().filter(|&&y| cut[y]).count();
     let mut pieces: std::collections::BTreeMap<(usize, bool), Vec<usize>> = Default::default();
     for (x, &is_cut) in cut.iter().enumerate() {
-        pieces.entry((rank(x), is_cut)).or_default().push(x);
+        pieces.entry((rank[x], is_cut)).or_default().push(x);
     }
     let mut sequences = BigUint::one();
     let mut downsets = BigUint::one();
@@ -99,7 +94,6 @@ fn count_series(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint)
     Ok((sequences, downsets))
 }
 
-/// For each element, the elements below it and above it in the transitive closure.
 /// Kahn's order: every element after its predecessors.
 fn topological_order(poset: &Poset) -> Vec<usize> {
     let succs = super::poset::successors(poset);
@@ -118,39 +112,91 @@ fn topological_order(poset: &Poset) -> Vec<usize> {
     order
 }
 
-fn closure(poset: &Poset) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
+/// The elements comparable with every other (the cuts of an ordinal sum),
+/// and for each element how many cuts lie below it; `None` when there is no
+/// cut. In O(n + e), without the closure (a tower of 10⁵ parts has 5·10⁹
+/// pairs in it):
+///
+/// Number the elements in Kahn's order, so that every constraint goes
+/// forward. The order is an ordinal sum at k (each of the first k elements
+/// below each of the others) exactly when every maximal element of the first
+/// k has a constraint to every minimal element of the rest: a path between
+/// them leaves the first k at once and enters the rest at its minimal end.
+/// Element a is maximal among the first k for k in (a, first successor of a],
+/// b minimal among the rest for k in (last predecessor of b, b], and a
+/// constraint (a, b) joins both for k in (last predecessor of b, first
+/// successor of a]: three counts per k by differences. An element is a cut
+/// when the order is a sum just before it and just after it.
+fn cuts(poset: &Poset) -> Option<(Vec<bool>, Vec<usize>)> {
     let n = poset.len();
     let order = topological_order(poset);
-    let words = n.div_ceil(64);
-    let mut down = vec![vec![0u64; words]; n];
-    for &x in &order {
-        for &p in &poset.preds[x] {
-            let (row, parent) = if p < x {
-                let (a, b) = down.split_at_mut(x);
-                (&mut b[0], &a[p])
-            } else {
-                let (a, b) = down.split_at_mut(p);
-                (&mut a[x], &b[0])
-            };
-            for w in 0..words {
-                row[w] |= parent[w];
-            }
-            row[p / 64] |= 1 << (p % 64);
+    if order.len() < n {
+        return None;
+    }
+    let mut label = vec![0; n];
+    for (k, &x) in order.iter().enumerate() {
+        label[x] = k;
+    }
+    // By label: the first successor (n if none), the last predecessor + 1 (0 if none).
+    let mut first_succ = vec![n; n];
+    let mut after_last_pred = vec![0; n];
+    for (x, preds) in poset.preds.iter().enumerate() {
+        for &p in preds {
+            let (a, b) = (label[p], label[x]);
+            first_succ[a] = first_succ[a].min(b);
+            after_last_pred[b] = after_last_pred[b].max(a + 1);
         }
     }
-    let members = |bits: &[u64]| {
-        (0..n)
-            .filter(|&y| bits[y / 64] >> (y % 64) & 1 == 1)
-            .collect::<Vec<_>>()
-    };
-    let below: Vec<Vec<usize>> = down.iter().map(|b| members(b)).collect();
-    let mut above = vec![Vec::new(); n];
-    for (x, b) in below.iter().enumerate() {
-        for &y in b {
-            above[y].push(x);
+    // Differences over k = 0..=n of: maximal elements of the first k, minimal
+    // elements of the rest, constraints between them.
+    let mut maximal = vec![0i64; n + 2];
+    let mut minimal = vec![0i64; n + 2];
+    let mut joined = vec![0i64; n + 2];
+    // +1 on lo..=hi
+    fn add(d: &mut [i64], lo: usize, hi: usize) {
+        if lo <= hi {
+            d[lo] += 1;
+            d[hi + 1] -= 1;
         }
     }
-    (below, above)
+    for a in 0..n {
+        add(&mut maximal, a + 1, first_succ[a]);
+        add(&mut minimal, after_last_pred[a], a);
+    }
+    for (x, preds) in poset.preds.iter().enumerate() {
+        for &p in preds {
+            let (a, b) = (label[p], label[x]);
+            add(
+                &mut joined,
+                after_last_pred[b].max(a + 1),
+                first_succ[a].min(b),
+            );
+        }
+    }
+    let (mut mx, mut mn, mut jn) = (0i64, 0i64, 0i64);
+    let split: Vec<bool> = (0..=n)
+        .map(|k| {
+            mx += maximal[k];
+            mn += minimal[k];
+            jn += joined[k];
+            jn == mx * mn
+        })
+        .collect();
+    let cut_at: Vec<bool> = (0..n).map(|k| split[k] && split[k + 1]).collect();
+    if !cut_at.iter().any(|&c| c) {
+        return None;
+    }
+    // A cut numbered before x lies below it (it is comparable with x).
+    let mut cuts_before = vec![0; n];
+    let mut seen = 0;
+    for k in 0..n {
+        cuts_before[k] = seen;
+        seen += usize::from(cut_at[k]);
+    }
+    Some((
+        (0..n).map(|x| cut_at[label[x]]).collect(),
+        (0..n).map(|x| cuts_before[label[x]]).collect(),
+    ))
 }
 
 /// Whether the downset lattice surely has a level wider than [`LEVEL_LIMIT`]:
@@ -360,5 +406,30 @@ mod tests {
         let c = count(&Poset::new(40, &[])).unwrap();
         let factorial: BigUint = (1..=40u32).map(BigUint::from).product();
         assert_eq!(c.sequences, factorial);
+    }
+
+    #[test]
+    fn a_tower_of_100_000_counts_one_without_its_closure() {
+        // Each part on the one before: every part is a cut. The closure has
+        // 5·10⁹ pairs (it was kept as lists, 80 GB); the cuts come from counts.
+        let n = 100_000;
+        let chain: Vec<(usize, usize)> = (1..n).map(|i| (i - 1, i)).collect();
+        let c = count(&Poset::new(n, &chain)).unwrap();
+        assert_eq!(c.sequences, BigUint::one());
+        assert_eq!(c.downsets, BigUint::from(n as u32 + 1));
+    }
+
+    #[test]
+    fn cuts_are_found_in_any_numbering() {
+        // 3 < 0 < {1, 2} (1 and 2 free), numbered against the order: 3 and 0
+        // are cuts, 1 and 2 are not; 2 sequences, downsets 1 + 1 + 1 + 3.
+        let p = Poset::new(4, &[(3, 0), (0, 1), (0, 2)]);
+        assert_eq!(
+            cuts(&p),
+            Some((vec![true, false, false, true], vec![1, 2, 2, 0]))
+        );
+        let c = count(&p).unwrap();
+        assert_eq!(c.sequences, BigUint::from(2u32));
+        assert_eq!(c.downsets, BigUint::from(6u32));
     }
 }

@@ -63,4 +63,21 @@ pub enum PlanError {
         #[label("{parts} tasks")]
         span: Span,
     },
+
+    #[error(
+        "the precedence constraints do not fit: {entries} entries after the last {rows} parts, the planner keeps at most {limit}"
+    )]
+    #[diagnostic(
+        code(asmc::E0405),
+        help(
+            "the planner stores, for each part, the later parts it must precede as runs of consecutive tasks; parts in the same place taught in turn with others (two towers taught a part of each at a time) break these runs apart: teach each stack's parts one after the other, or plan sub-assemblies in files of their own"
+        )
+    )]
+    TooManyPrecedences {
+        entries: usize,
+        rows: usize,
+        limit: usize,
+        #[label("in this program")]
+        span: Span,
+    },
 }

@@ -24,9 +24,11 @@ use crate::sema::model::{Model, OpKind, PartId, Support};
 use crate::syntax::Span;
 use count::Counts;
 
-/// The most parts planned: IM and CM hold a byte per pair of parts each, about
-/// 540 MB at this size (and 10 000 parts plan in about 8 s).
-pub const MAX_PARTS: usize = 16_384;
+/// The most parts planned. The matrices are stored by their direct
+/// constraints and closure ([`matrices::STORE_LIMIT`] entries at most); what
+/// grows with the parts is the model, the scene and the plan's rows, about
+/// MEASURED at 100 000 parts.
+pub const MAX_PARTS: usize = 131_072;
 
 /// The plan of a checked program.
 #[derive(Clone, Debug)]
@@ -109,9 +111,33 @@ pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<
             })
         })
         .count();
-    let matrices = Matrices::deduce(n, on_table > 1, |i, j| {
-        scene.footprints_overlap(PartId(i), PartId(j))
-    });
+    // Only parts whose footprint boxes overlap can intersect: each row asks
+    // the grid for them in the taught order, jumping over the parts deduced.
+    let grid = scene.footprint_grid();
+    let mut row: Option<(usize, crate::geom::broad::RowCursor)> = None;
+    let next_candidate = |i: usize, from: usize| {
+        if row.as_ref().is_none_or(|(r, _)| *r != i) {
+            row = Some((i, grid.row(i)));
+        }
+        row.as_mut()
+            .and_then(|(_, cursor)| cursor.next_at_least(from))
+    };
+    let intersects = |i, j| scene.footprints_overlap(PartId(i), PartId(j));
+    let matrices = Matrices::deduce_among(
+        n,
+        on_table > 1,
+        next_candidate,
+        intersects,
+        matrices::STORE_LIMIT,
+    )
+    .map_err(|e| {
+        vec![PlanError::TooManyPrecedences {
+            entries: e.entries,
+            rows: e.rows,
+            limit: matrices::STORE_LIMIT,
+            span: model.program.head,
+        }]
+    })?;
     let constraints: Vec<(usize, usize)> = matrices
         .direct_constraints()
         .into_iter()

@@ -14,12 +14,11 @@ impl Poset {
     pub fn new(n: usize, constraints: &[(usize, usize)]) -> Poset {
         let mut preds = vec![Vec::new(); n];
         for &(before, after) in constraints {
-            if !preds[after].contains(&before) {
-                preds[after].push(before);
-            }
+            preds[after].push(before);
         }
         for p in &mut preds {
             p.sort_unstable();
+            p.dedup();
         }
         Poset { preds }
     }
