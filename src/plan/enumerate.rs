@@ -3,23 +3,30 @@
 //! order), in memory linear in the number of parts.
 
 use super::count::{TooWide, completions};
-use super::poset::{Bits, Poset, Wide, masks, successors};
+use super::poset::{Bits, Poset, Wide, successors};
 use num_bigint::BigUint;
 
 /// A depth-first walk of the feasible assembly tree, smallest index first.
 ///
-/// At each depth it keeps the set of parts available there (all their
-/// predecessors placed) and the subset not tried yet; placing a part updates
-/// availability through its successors only, so most steps cost O(1).
+/// It keeps one set of the parts available after the current prefix (all
+/// their predecessors placed) and, per depth, the parts that placing its part
+/// made available: the choices at a depth are tried in increasing order, so
+/// those not tried yet are the available ones after the one tried last, and
+/// backing up restores the set. Placing a part updates availability through
+/// its successors only (a count of predecessors not placed per part), so most
+/// steps cost O(1) and the memory is linear in the parts (10⁵ parts are 10⁵
+/// bits a set, not one set a depth).
 pub struct Extensions<B: Bits> {
-    masks: Vec<B>,
     succs: Vec<Vec<usize>>,
+    /// Per part, how many of its predecessors are not placed.
+    missing: Vec<usize>,
     placed: B,
+    /// The parts available after `order`.
+    avail: B,
     order: Vec<usize>,
-    /// `avail[d]`: the parts available after `order[..d]`.
-    avail: Vec<B>,
-    /// `untried[d]`: the parts of `avail[d]` not tried at depth `d` yet.
-    untried: Vec<B>,
+    /// The parts each depth's part made available, from `opened_at[d]` on.
+    opened: Vec<usize>,
+    opened_at: Vec<usize>,
     /// The sequence in `order` has not been returned yet.
     pending: bool,
     done: bool,
@@ -28,25 +35,21 @@ pub struct Extensions<B: Bits> {
 impl<B: Bits> Extensions<B> {
     fn start(poset: &Poset) -> Extensions<B> {
         let n = poset.len();
-        let masks: Vec<B> = masks(poset);
-        let empty = B::empty(n);
-        let mut first = B::empty(n);
-        for (x, m) in masks.iter().enumerate() {
-            if m.is_subset(&empty) {
-                first.insert(x);
+        let missing: Vec<usize> = poset.preds.iter().map(Vec::len).collect();
+        let mut avail = B::empty(n);
+        for (x, &m) in missing.iter().enumerate() {
+            if m == 0 {
+                avail.insert(x);
             }
         }
-        let mut avail = vec![B::empty(n); n + 1];
-        let mut untried = vec![B::empty(n); n + 1];
-        avail[0] = first.clone();
-        untried[0] = first;
         Extensions {
-            masks,
             succs: successors(poset),
-            placed: empty,
-            order: Vec::with_capacity(n),
+            missing,
+            placed: B::empty(n),
             avail,
-            untried,
+            order: Vec::with_capacity(n),
+            opened: Vec::new(),
+            opened_at: Vec::with_capacity(n),
             pending: false,
             done: false,
         }
@@ -55,7 +58,7 @@ impl<B: Bits> Extensions<B> {
     /// All sequences, from the first.
     pub fn new(poset: &Poset) -> Extensions<B> {
         let mut walk = Extensions::<B>::start(poset);
-        walk.descend();
+        walk.descend(None);
         walk
     }
 
@@ -66,64 +69,88 @@ impl<B: Bits> Extensions<B> {
     pub fn starting_at(poset: &Poset, skip: &BigUint) -> Result<Extensions<B>, TooWide> {
         let mut walk = Extensions::<B>::start(poset);
         let mut left = skip.clone();
+        // The choice tried last at the current depth.
+        let mut tried = None;
         while left != BigUint::ZERO {
-            let depth = walk.order.len();
-            let Some(x) = walk.untried[depth].lowest() else {
+            let Some(x) = walk.next_choice(tried) else {
                 // `skip` is beyond the last sequence.
                 walk.done = true;
                 return Ok(walk);
             };
-            walk.untried[depth].remove(x);
+            tried = Some(x);
             walk.placed.insert(x);
             let below = completions(poset, |y| walk.placed.contains(y))?;
             walk.placed.remove(x);
             if left < below {
                 walk.place(x);
+                tried = None;
             } else {
                 left -= below;
             }
         }
-        walk.descend();
+        walk.descend(tried);
         Ok(walk)
     }
 
-    /// Append `x` (available, already removed from the untried set).
+    /// The smallest available part after `tried` (from the first if `None`).
+    fn next_choice(&self, tried: Option<usize>) -> Option<usize> {
+        match tried {
+            None => self.avail.lowest(),
+            Some(x) => self.avail.next_after(x),
+        }
+    }
+
+    /// Append `x` (available).
     fn place(&mut self, x: usize) {
-        let depth = self.order.len();
         self.order.push(x);
         self.placed.insert(x);
-        let mut next = self.avail[depth].clone();
-        next.remove(x);
+        self.avail.remove(x);
+        self.opened_at.push(self.opened.len());
         for &y in &self.succs[x] {
-            if !self.placed.contains(y) && self.masks[y].is_subset(&self.placed) {
-                next.insert(y);
+            self.missing[y] -= 1;
+            if self.missing[y] == 0 {
+                self.avail.insert(y);
+                self.opened.push(y);
             }
         }
-        self.untried[depth + 1] = next.clone();
-        self.avail[depth + 1] = next;
+    }
+
+    /// Take the last part off the prefix, restoring what was available before it.
+    fn unplace(&mut self) -> Option<usize> {
+        let x = self.order.pop()?;
+        let from = self.opened_at.pop().unwrap_or(0);
+        for y in self.opened.drain(from..) {
+            self.avail.remove(y);
+        }
+        for &y in &self.succs[x] {
+            self.missing[y] += 1;
+        }
+        self.placed.remove(x);
+        self.avail.insert(x);
+        Some(x)
     }
 
     /// Extend the current prefix with the smallest choices until it is full,
-    /// backtracking where nothing is left to try.
-    fn descend(&mut self) {
-        let n = self.masks.len();
+    /// backtracking where nothing is left to try; `tried` is the choice tried
+    /// last at the current depth.
+    fn descend(&mut self, mut tried: Option<usize>) {
+        let n = self.missing.len();
         loop {
-            let depth = self.order.len();
-            if depth == n {
+            if self.order.len() == n {
                 self.pending = true;
                 return;
             }
-            match self.untried[depth].lowest() {
+            match self.next_choice(tried) {
                 Some(x) => {
-                    self.untried[depth].remove(x);
                     self.place(x);
+                    tried = None;
                 }
                 None => {
-                    let Some(x) = self.order.pop() else {
+                    let Some(x) = self.unplace() else {
                         self.done = true;
                         return;
                     };
-                    self.placed.remove(x);
+                    tried = Some(x);
                 }
             }
         }
@@ -136,13 +163,12 @@ impl<B: Bits> Extensions<B> {
         }
         if !self.pending {
             // Leave the sequence returned last, then find the next leaf.
-            let Some(x) = self.order.pop() else {
+            let Some(x) = self.unplace() else {
                 // The empty order has one sequence, the empty one, returned.
                 self.done = true;
                 return None;
             };
-            self.placed.remove(x);
-            self.descend();
+            self.descend(Some(x));
             if self.done {
                 return None;
             }

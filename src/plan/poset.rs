@@ -96,6 +96,8 @@ pub trait Bits: Clone + Eq + Hash {
     fn is_subset(&self, other: &Self) -> bool;
     /// The smallest element, if any.
     fn lowest(&self) -> Option<usize>;
+    /// The smallest element greater than `x`, if any.
+    fn next_after(&self, x: usize) -> Option<usize>;
 }
 
 impl Bits for u128 {
@@ -116,6 +118,14 @@ impl Bits for u128 {
     }
     fn lowest(&self) -> Option<usize> {
         (*self != 0).then(|| self.trailing_zeros() as usize)
+    }
+    fn next_after(&self, x: usize) -> Option<usize> {
+        let above = if x >= 127 {
+            0
+        } else {
+            self & (u128::MAX << (x + 1))
+        };
+        above.lowest()
     }
 }
 
@@ -145,6 +155,16 @@ impl Bits for Wide {
             .enumerate()
             .find(|(_, w)| **w != 0)
             .map(|(i, w)| i * 64 + w.trailing_zeros() as usize)
+    }
+    fn next_after(&self, x: usize) -> Option<usize> {
+        let x = x + 1;
+        let first = x / 64;
+        let head = self.0.get(first)? & (u64::MAX << (x % 64));
+        std::iter::once(head)
+            .chain(self.0[first + 1..].iter().copied())
+            .enumerate()
+            .find(|(_, w)| *w != 0)
+            .map(|(i, w)| (first + i) * 64 + w.trailing_zeros() as usize)
     }
 }
 
