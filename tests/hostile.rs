@@ -328,10 +328,17 @@ fn placed(parts: &[(String, String, [f64; 3])]) -> String {
     lines.push("}".into());
     lines.push("program Build on Cell {".into());
     for (i, (name, _, [x, y, z])) in parts.iter().enumerate() {
+        // On the table, or on the last part placed at the same x and y (else the one before).
         let on = if *z == 0.0 {
             "Table".to_string()
         } else {
-            parts[i - 1].0.clone()
+            parts[..i]
+                .iter()
+                .rev()
+                .find(|(_, _, [px, py, _])| px == x && py == y)
+                .unwrap_or(&parts[i - 1])
+                .0
+                .clone()
         };
         lines.push(format!(
             "  AT{} {{ pick {name} place {name} on {on} at ({x}, {y}, {z}) }}",
@@ -524,6 +531,72 @@ fn a_column_of_5_000_boxes_checks_clean() {
         })
         .collect();
     hostile("column_5000", &placed(&parts), &["check"]).assert_clean();
+}
+
+// ───────────────────────────── planning many parts ─────────────────────────────
+
+/// The address space of a large plan: 1 GB, the 512 MB stack reservation included.
+const PLAN_MEMORY: u64 = 1 << 30;
+
+#[test]
+fn seventeen_thousand_free_parts_plan_in_bounded_memory() {
+    // 17 000 boxes of 2 mm at a 3 mm pitch, none over another. Before: E0404 (at most 16 384
+    // parts: IM and CM were dense, 2 × 17 001² bytes). Now the matrices are the direct
+    // constraints and their closure, and no pair is tested (no footprint boxes overlap), yet
+    // every pair counts as the thesis' check: 17 000 · 16 999 / 2.
+    let side = 131;
+    let parts: Vec<(String, String, [f64; 3])> = (0..17_000)
+        .map(|i| {
+            let (x, y) = ((i % side) as f64, (i / side) as f64);
+            (
+                format!("P{i}"),
+                "box(2, 2, 2)".to_string(),
+                [150.0 + 3.0 * x, -150.0 + 3.0 * y, 0.0],
+            )
+        })
+        .collect();
+    let run = hostile_within(
+        "free_17000",
+        &placed(&parts),
+        &["plan"],
+        TIME_LIMIT,
+        PLAN_MEMORY,
+    );
+    run.assert_clean();
+    assert!(
+        run.stdout.contains("Geometric checks: 144491500\n"),
+        "{}",
+        run.stdout
+            .lines()
+            .rev()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+}
+
+#[test]
+fn two_towers_taught_in_turn_are_e0405() {
+    // Two towers of 5 000 boxes 1 mm high, taught a part of each in turn: each part precedes
+    // every other part above it in its tower, a run of one each: 12 497 500 runs in one tower's
+    // rows, 24 995 000 in both, past the 16 777 216 entries the planner keeps: refused, in bounded memory.
+    let parts: Vec<(String, String, [f64; 3])> = (0..10_000)
+        .map(|i| {
+            (
+                format!("P{i}"),
+                "box(10, 10, 1)".to_string(),
+                [200.0 + 100.0 * (i % 2) as f64, 0.0, (i / 2) as f64],
+            )
+        })
+        .collect();
+    let run = hostile_within(
+        "towers_in_turn",
+        &placed(&parts),
+        &["plan"],
+        TIME_LIMIT,
+        PLAN_MEMORY,
+    );
+    run.assert_error("asmc::E0405");
 }
 
 // ───────────────────── motion, sequences and outputs ─────────────────────

@@ -1,6 +1,8 @@
 //! The planner on the thesis' examples: every figure the thesis gives.
 
 use asmc::diagnostics::SourceFile;
+use asmc::geom::broad::Grid;
+use asmc::geom::region::Rect;
 use asmc::plan::enumerate::Extensions;
 use asmc::plan::{Plan, Poset};
 use num_bigint::BigUint;
@@ -297,4 +299,67 @@ fn declaration_order_does_not_change_the_plan() {
     assert_eq!(p.parts, original.parts);
     assert_eq!(p.matrices, original.matrices);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(5u32)));
+}
+
+/// Algorithm 5.2 on `rects` as footprints: candidates from the grid, the pair
+/// test their overlap. The matrices and how many pairs were tested.
+fn deduce_footprints(rects: &[Rect]) -> (asmc::plan::Matrices, usize) {
+    let grid = Grid::new(rects);
+    let mut row: Option<(usize, asmc::geom::broad::RowCursor)> = None;
+    let tested = std::cell::Cell::new(0);
+    let m = asmc::plan::Matrices::deduce_among(
+        rects.len(),
+        true,
+        |i, from| {
+            if row.as_ref().is_none_or(|(r, _)| *r != i) {
+                row = Some((i, grid.row(i)));
+            }
+            row.as_mut().and_then(|(_, c)| c.next_at_least(from))
+        },
+        |i, j| {
+            tested.set(tested.get() + 1);
+            rects[i].overlaps(&rects[j])
+        },
+        asmc::plan::matrices::STORE_LIMIT,
+    )
+    .expect("within the store limit");
+    (m, tested.get())
+}
+
+#[test]
+fn a_tower_of_100_000_footprints_is_99_999_checks() {
+    // Each part over all those before it in plan: row j tests j + 1 only, and jumps over the
+    // rest (deduced through j + 1) without a box test. Dense, the matrices were 2 · 10¹⁰ bytes.
+    let rects = vec![
+        Rect {
+            min: [0.0, 0.0],
+            max: [0.02, 0.02],
+        };
+        100_000
+    ];
+    let (m, tested) = deduce_footprints(&rects);
+    assert_eq!(m.geometric_checks, 99_999);
+    assert_eq!(tested, 99_999);
+    assert_eq!(m.direct_constraints().len(), 100_000);
+    assert_eq!(m.cm(1, 100_000), 2);
+    assert_eq!(m.cm(0, 2), 2);
+}
+
+#[test]
+fn a_grid_of_100_000_free_footprints_is_every_pair_counted_none_tested() {
+    // No two overlap: the thesis checks every pair, 100 000 · 99 999 / 2; none is a candidate.
+    let rects: Vec<Rect> = (0..100_000)
+        .map(|i| {
+            let (x, y) = ((i % 317) as f64 * 0.003, (i / 317) as f64 * 0.003);
+            Rect {
+                min: [x, y],
+                max: [x + 0.002, y + 0.002],
+            }
+        })
+        .collect();
+    let (m, tested) = deduce_footprints(&rects);
+    assert_eq!(m.geometric_checks, 4_999_950_000);
+    assert_eq!(tested, 0);
+    assert_eq!(m.direct_constraints().len(), 100_000);
+    assert_eq!(m.im_row(5).filter(|&c| c == 0).count(), 99_995);
 }

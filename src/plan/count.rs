@@ -48,18 +48,35 @@ pub fn count(poset: &Poset) -> Result<Counts, TooWide> {
 
 /// Sequences and downsets of any order: its components, interleaved.
 fn count_order(poset: &Poset, largest: &mut usize) -> Result<(BigUint, BigUint), TooWide> {
-    let mut sequences = BigUint::one();
-    let mut downsets = BigUint::one();
+    let mut sequences = Vec::new();
+    let mut downsets = Vec::new();
     let mut placed = 0u64;
     for component in poset.components() {
         let (c, d) = count_series(&poset.restrict(&component), largest)?;
         let k = component.len() as u64;
         // Interleave this component's k elements among the `placed` before it.
-        sequences *= c * binomial(placed + k, k);
-        downsets *= d;
+        sequences.push(c * binomial(placed + k, k));
+        downsets.push(d);
         placed += k;
     }
-    Ok((sequences, downsets))
+    Ok((product(sequences), product(downsets)))
+}
+
+/// The product of `factors`, multiplied in pairs of like size: 10⁵ free parts
+/// are 100 000! (456 574 digits), which one small factor at a time took 6 s.
+fn product(mut factors: Vec<BigUint>) -> BigUint {
+    while factors.len() > 1 {
+        let mut next = Vec::with_capacity(factors.len().div_ceil(2));
+        let mut pairs = factors.into_iter();
+        while let Some(a) = pairs.next() {
+            next.push(match pairs.next() {
+                Some(b) => a * b,
+                None => a,
+            });
+        }
+        factors = next;
+    }
+    factors.pop().unwrap_or_else(BigUint::one)
 }
 
 /// Sequences and downsets of a connected order, split at the elements
