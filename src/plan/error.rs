@@ -65,7 +65,7 @@ pub enum PlanError {
     },
 
     #[error(
-        "the precedence constraints do not fit: {entries} entries after the last {rows} parts, the planner keeps at most {limit}"
+        "the precedence constraints do not fit: {entries} entries for the last {rows} parts, the planner keeps at most {limit}"
     )]
     #[diagnostic(
         code(asmc::E0405),

@@ -26,8 +26,8 @@ use count::Counts;
 
 /// The most parts planned. The matrices are stored by their direct
 /// constraints and closure ([`matrices::STORE_LIMIT`] entries at most); what
-/// grows with the parts is the model, the scene and the plan's rows, about
-/// MEASURED at 100 000 parts.
+/// grows with the parts is the checked model and the scene: 100 000 free
+/// parts plan in about 590 MB, so this many stay under 1 GB.
 pub const MAX_PARTS: usize = 131_072;
 
 /// The plan of a checked program.
