@@ -1,6 +1,6 @@
 //! Laws of the geometry engine, checked against closed forms on random boxes.
 
-use asmc::geom::broad::overlapping_pairs;
+use asmc::geom::broad::{Grid, meeting_before, overlapping_pairs};
 use asmc::geom::query::{contact_area, footprints_overlap, overlap_volume};
 use asmc::geom::region::Rect;
 use asmc::geom::{Region, Stack};
@@ -98,5 +98,55 @@ proptest! {
             }
         }
         prop_assert_eq!(overlapping_pairs(&rects), brute);
+    }
+
+    /// The planner's grid gives, row by row in increasing order, the same pairs, with sizes
+    /// from 1 to 80 (several size classes), jumps included.
+    #[test]
+    fn grid_rows_find_the_same_pairs_as_all_pairs(
+        rects in prop::collection::vec(([0i32..100, 0..100], [1i32..80, 1..80]), 0..40),
+        jump in 0usize..4,
+    ) {
+        let rects: Vec<Rect> = rects
+            .iter()
+            .map(|(min, size)| Rect {
+                min: min.map(f64::from),
+                max: [f64::from(min[0] + size[0]), f64::from(min[1] + size[1])],
+            })
+            .collect();
+        let grid = Grid::new(&rects);
+        for i in 0..rects.len() {
+            // Ask from i + 1 + jump: the pairs from there on.
+            let brute: Vec<usize> = (i + 1 + jump..rects.len()).filter(|&j| rects[i].overlaps(&rects[j])).collect();
+            let mut row = grid.row(i);
+            let mut got = Vec::new();
+            let mut from = i + 1 + jump;
+            while let Some(g) = row.next_at_least(from) {
+                got.push(g);
+                from = g + 1;
+            }
+            prop_assert_eq!(got, brute, "row {}", i);
+        }
+    }
+
+    /// The check's grid gives, for each box, exactly the boxes before it that meet it
+    /// (touching counts), in increasing order.
+    #[test]
+    fn meeting_before_finds_the_boxes_all_pairs_find(bs in prop::collection::vec(boxes(), 0..40)) {
+        let boxes: Vec<Option<([f64; 3], [f64; 3])>> = bs
+            .iter()
+            .map(|b| Some((b.min, [0, 1, 2].map(|d| b.min[d] + b.size[d]))))
+            .collect();
+        let found = meeting_before(&boxes);
+        for (i, b) in boxes.iter().enumerate() {
+            let (lo, hi) = b.expect("present");
+            let brute: Vec<usize> = (0..i)
+                .filter(|&j| {
+                    let (l, h) = boxes[j].expect("present");
+                    (0..3).all(|d| l[d] <= hi[d] && lo[d] <= h[d])
+                })
+                .collect();
+            prop_assert_eq!(&found[i], &brute, "box {}", i);
+        }
     }
 }

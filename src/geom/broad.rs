@@ -179,6 +179,89 @@ impl RowCursor<'_> {
     }
 }
 
+/// For every box, the boxes before it that meet it (closed: touching counts),
+/// in increasing order; `None` boxes meet nothing. A loose grid in three
+/// dimensions, a level per size class, as [`Grid`]: a column of n boxes is
+/// O(n) work, not the n²/2 of testing every box below.
+pub fn meeting_before(boxes: &[Option<([f64; 3], [f64; 3])>]) -> Vec<Vec<usize>> {
+    type Key = [i64; 3];
+    let extent =
+        |(lo, hi): &([f64; 3], [f64; 3])| (0..3).map(|d| hi[d] - lo[d]).fold(0.0, f64::max);
+    let present = |b: &&([f64; 3], [f64; 3])| {
+        b.0.iter().chain(&b.1).all(|v| v.is_finite()) && (0..3).all(|d| b.1[d] >= b.0[d])
+    };
+    let smallest = boxes
+        .iter()
+        .flatten()
+        .filter(present)
+        .map(extent)
+        .filter(|&e| e > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let smallest = if smallest.is_finite() { smallest } else { 1.0 };
+    let key = |p: [f64; 3], side: f64| -> Key { p.map(|v| (v / side).floor() as i64) };
+    // Per level: its side, its cells' keys and indices (in increasing order).
+    let mut levels: Vec<(
+        f64,
+        Vec<(Key, Vec<usize>)>,
+        std::collections::HashMap<Key, usize>,
+    )> = Vec::new();
+    let mut out = vec![Vec::new(); boxes.len()];
+    for (i, b) in boxes.iter().enumerate() {
+        let Some(b) = b.as_ref().filter(present) else {
+            continue;
+        };
+        let (lo, hi) = *b;
+        // The boxes before i: at each level, the cells a box meeting b can start in.
+        let mut found = Vec::new();
+        for (side, cells, index) in &levels {
+            let from = key(lo.map(|v| v - side), *side);
+            let to = key(hi, *side);
+            let span = (0..3).fold(1i64, |a, d| a.saturating_mul(to[d] - from[d] + 1));
+            let meets = |j: usize| {
+                boxes[j].is_some_and(|(l, h)| (0..3).all(|d| l[d] <= hi[d] && lo[d] <= h[d]))
+            };
+            let mut visit =
+                |ids: &Vec<usize>| found.extend(ids.iter().copied().filter(|&j| meets(j)));
+            if span <= cells.len() as i64 {
+                for x in from[0]..=to[0] {
+                    for y in from[1]..=to[1] {
+                        for z in from[2]..=to[2] {
+                            if let Some(&slot) = index.get(&[x, y, z]) {
+                                visit(&cells[slot].1);
+                            }
+                        }
+                    }
+                }
+            } else {
+                for (k, ids) in cells {
+                    if (0..3).all(|d| (from[d]..=to[d]).contains(&k[d])) {
+                        visit(ids);
+                    }
+                }
+            }
+        }
+        found.sort_unstable();
+        out[i] = found;
+        // Then b joins its level.
+        let mut level = (extent(b) / smallest).log2().ceil().max(0.0) as usize;
+        while smallest * 2f64.powi(level as i32) < extent(b) {
+            level += 1;
+        }
+        while levels.len() <= level {
+            let side = smallest * 2f64.powi(levels.len() as i32);
+            levels.push((side, Vec::new(), std::collections::HashMap::new()));
+        }
+        let (side, cells, index) = &mut levels[level];
+        let k = key(lo, *side);
+        let slot = *index.entry(k).or_insert_with(|| {
+            cells.push((k, Vec::new()));
+            cells.len() - 1
+        });
+        cells[slot].1.push(i);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -228,6 +311,15 @@ mod tests {
         assert_eq!(pairs, overlapping_pairs(&rects));
         assert_eq!(pairs.len(), 12);
         // A jump skips what lies before it: row 3 from 6 on.
+        let boxes: Vec<Option<([f64; 3], [f64; 3])>> = rects
+            .iter()
+            .map(|r| Some(([r.min[0], r.min[1], 0.0], [r.max[0], r.max[1], 1.0])))
+            .collect();
+        let before = meeting_before(&boxes);
+        // Touching counts here: 0 and 1 meet, 5 lies in 3.
+        assert_eq!(before[1], [0]);
+        assert_eq!(before[5], [3]);
+        assert_eq!(before[7], [3, 4, 6]);
         assert_eq!(grid.row(3).next_at_least(6), Some(6));
     }
 }

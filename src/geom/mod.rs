@@ -171,6 +171,21 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
     };
     let mut errors = Vec::new();
     let table_bounds = scene.table.bounds();
+    // The parts before each that may share a face or volume with it: boxes
+    // that meet, heights widened by the tolerance (filtered exactly below).
+    let widened: Vec<Option<([f64; 3], [f64; 3])>> = scene
+        .bounds
+        .iter()
+        .map(|b| {
+            b.map(|b| {
+                let (mut lo, mut hi) = (b.min, b.max);
+                lo[2] -= stack::Z_TOLERANCE;
+                hi[2] += stack::Z_TOLERANCE;
+                (lo, hi)
+            })
+        })
+        .collect();
+    let candidates = broad::meeting_before(&widened);
     for (i, task) in model.program.tasks.iter().enumerate() {
         let Some((span, claimed)) = task.ops.iter().find_map(|op| match &op.kind {
             OpKind::Place { supports, .. } => Some((op.span, supports.clone())),
@@ -185,19 +200,25 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         };
         // What is already there, in plan: the table and the parts placed before.
         let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
-        let mut below: Vec<(Support, &Stack, &str)> = Vec::new();
-        if near(&table_bounds) {
-            below.push((Support::Table, &scene.table, &model.table.name));
-        }
-        for j in 0..i {
-            if near(&scene.bounds[j]) {
-                below.push((
-                    Support::Part(PartId(j)),
-                    &scene.parts[j],
-                    &model.parts[j].name,
-                ));
+        // Those near in height come from the grid; all of them only for a
+        // part that floats (its message names the nearest face below).
+        let below_among = |parts: &mut dyn Iterator<Item = usize>| {
+            let mut below: Vec<(Support, &Stack, &str)> = Vec::new();
+            if near(&table_bounds) {
+                below.push((Support::Table, &scene.table, &model.table.name));
             }
-        }
+            for j in parts {
+                if near(&scene.bounds[j]) {
+                    below.push((
+                        Support::Part(PartId(j)),
+                        &scene.parts[j],
+                        &model.parts[j].name,
+                    ));
+                }
+            }
+            below
+        };
+        let below = below_among(&mut candidates[i].iter().copied());
         // Solids whose heights are apart (by more than the tolerance) share no
         // volume and no face: the exact tests are skipped for them, as a column
         // of parts, each near all those under it in plan, would test every pair.
@@ -246,7 +267,8 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
             Support::Part(p) => &scene.parts[p.0],
         };
         if touching.is_empty() {
-            let nearest = below
+            let all_below = below_among(&mut (0..i));
+            let nearest = all_below
                 .iter()
                 .filter_map(|(_, other, n)| query::gap_below(part, other).map(|g| (g, n)))
                 .min_by(|a, b| a.0.total_cmp(&b.0));
