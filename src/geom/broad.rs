@@ -200,11 +200,12 @@ pub fn meeting_before(boxes: &[Option<([f64; 3], [f64; 3])>]) -> Vec<Vec<usize>>
     let smallest = if smallest.is_finite() { smallest } else { 1.0 };
     let key = |p: [f64; 3], side: f64| -> Key { p.map(|v| (v / side).floor() as i64) };
     // Per level: its side, its cells' keys and indices (in increasing order).
-    let mut levels: Vec<(
+    type Level3 = (
         f64,
         Vec<(Key, Vec<usize>)>,
         std::collections::HashMap<Key, usize>,
-    )> = Vec::new();
+    );
+    let mut levels: Vec<Level3> = Vec::new();
     let mut out = vec![Vec::new(); boxes.len()];
     for (i, b) in boxes.iter().enumerate() {
         let Some(b) = b.as_ref().filter(present) else {
