@@ -1,6 +1,8 @@
 //! The planner on the thesis' examples: every figure the thesis gives.
 
 use asmc::diagnostics::SourceFile;
+use asmc::geom::broad::Grid;
+use asmc::geom::region::Rect;
 use asmc::plan::enumerate::Extensions;
 use asmc::plan::{Plan, Poset};
 use num_bigint::BigUint;
@@ -30,11 +32,36 @@ fn sequences(plan: &Plan) -> Vec<String> {
     out
 }
 
+/// IM as rows of cells, read through its row iterators; each cell also read
+/// by itself must agree.
+fn im_rows(p: &asmc::plan::Plan) -> Vec<Vec<i8>> {
+    let m = &p.matrices;
+    let rows: Vec<Vec<i8>> = (0..=m.parts()).map(|i| m.im_row(i).collect()).collect();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            assert_eq!(m.im(i, j), v, "IM({i}, {j})");
+        }
+    }
+    rows
+}
+
+/// CM as rows, as [`im_rows`].
+fn cm_rows(p: &asmc::plan::Plan) -> Vec<Vec<i8>> {
+    let m = &p.matrices;
+    let rows: Vec<Vec<i8>> = (0..=m.parts()).map(|i| m.cm_row(i).collect()).collect();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            assert_eq!(m.cm(i, j), v, "CM({i}, {j})");
+        }
+    }
+    rows
+}
+
 #[test]
 fn sample4_matches_figure_5_3() {
     let p = plan("sample4");
     assert_eq!(
-        p.matrices.im,
+        im_rows(&p),
         vec![
             vec![-9, -1, -1, -1, -1],
             vec![-9, -9, 0, 1, 0],
@@ -44,7 +71,7 @@ fn sample4_matches_figure_5_3() {
         ]
     );
     assert_eq!(
-        p.matrices.cm,
+        cm_rows(&p),
         vec![
             vec![-9, 3, 3, 2, 2],
             vec![-9, -9, 0, 3, 0],
@@ -92,8 +119,8 @@ fn random8_matches_figure_6_5() {
         vec![-9, -9, -9, -9, -9, -9, -9, -9, 3],
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9],
     ];
-    assert_eq!(p.matrices.im, im);
-    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(im_rows(&p), im);
+    assert_eq!(cm_rows(&p), cm);
     assert_eq!(p.matrices.geometric_checks, 16);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(48u32)));
 }
@@ -144,8 +171,8 @@ fn pendulum_matches_figure_6_10() {
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, 3],
         vec![-9, -9, -9, -9, -9, -9, -9, -9, -9, -9],
     ];
-    assert_eq!(p.matrices.im, im);
-    assert_eq!(p.matrices.cm, cm);
+    assert_eq!(im_rows(&p), im);
+    assert_eq!(cm_rows(&p), cm);
     assert_eq!(p.matrices.geometric_checks, 30);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(840u32)));
 }
@@ -272,4 +299,67 @@ fn declaration_order_does_not_change_the_plan() {
     assert_eq!(p.parts, original.parts);
     assert_eq!(p.matrices, original.matrices);
     assert_eq!(p.sequence_count(), Some(&BigUint::from(5u32)));
+}
+
+/// Algorithm 5.2 on `rects` as footprints: candidates from the grid, the pair
+/// test their overlap. The matrices and how many pairs were tested.
+fn deduce_footprints(rects: &[Rect]) -> (asmc::plan::Matrices, usize) {
+    let grid = Grid::new(rects);
+    let mut row: Option<(usize, asmc::geom::broad::RowCursor)> = None;
+    let tested = std::cell::Cell::new(0);
+    let m = asmc::plan::Matrices::deduce_among(
+        rects.len(),
+        true,
+        |i, from| {
+            if row.as_ref().is_none_or(|(r, _)| *r != i) {
+                row = Some((i, grid.row(i)));
+            }
+            row.as_mut().and_then(|(_, c)| c.next_at_least(from))
+        },
+        |i, j| {
+            tested.set(tested.get() + 1);
+            rects[i].overlaps(&rects[j])
+        },
+        asmc::plan::matrices::STORE_LIMIT,
+    )
+    .expect("within the store limit");
+    (m, tested.get())
+}
+
+#[test]
+fn a_tower_of_100_000_footprints_is_99_999_checks() {
+    // Each part over all those before it in plan: row j tests j + 1 only, and jumps over the
+    // rest (deduced through j + 1) without a box test. Dense, the matrices were 2 · 10¹⁰ bytes.
+    let rects = vec![
+        Rect {
+            min: [0.0, 0.0],
+            max: [0.02, 0.02],
+        };
+        100_000
+    ];
+    let (m, tested) = deduce_footprints(&rects);
+    assert_eq!(m.geometric_checks, 99_999);
+    assert_eq!(tested, 99_999);
+    assert_eq!(m.direct_constraints().len(), 100_000);
+    assert_eq!(m.cm(1, 100_000), 2);
+    assert_eq!(m.cm(0, 2), 2);
+}
+
+#[test]
+fn a_grid_of_100_000_free_footprints_is_every_pair_counted_none_tested() {
+    // No two overlap: the thesis checks every pair, 100 000 · 99 999 / 2; none is a candidate.
+    let rects: Vec<Rect> = (0..100_000)
+        .map(|i| {
+            let (x, y) = ((i % 317) as f64 * 0.003, (i / 317) as f64 * 0.003);
+            Rect {
+                min: [x, y],
+                max: [x + 0.002, y + 0.002],
+            }
+        })
+        .collect();
+    let (m, tested) = deduce_footprints(&rects);
+    assert_eq!(m.geometric_checks, 4_999_950_000);
+    assert_eq!(tested, 0);
+    assert_eq!(m.direct_constraints().len(), 100_000);
+    assert_eq!(m.im_row(5).filter(|&c| c == 0).count(), 99_995);
 }

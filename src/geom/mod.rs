@@ -133,14 +133,24 @@ impl Scene {
         query::footprints_overlap(&self.footprints[i.0], &self.footprints[j.0])
     }
 
-    /// Every pair of parts whose footprints overlap, found through the broad phase.
-    pub fn overlapping_footprints(&self) -> Vec<(PartId, PartId)> {
-        let rects: Vec<region::Rect> = self
-            .bounds
+    /// The footprint boxes of the parts, in the taught order (an empty part's
+    /// overlaps nothing).
+    fn footprint_boxes(&self) -> Vec<region::Rect> {
+        self.bounds
             .iter()
             .map(|b| b.map_or(EMPTY_RECT, |b| b.footprint()))
-            .collect();
-        broad::overlapping_pairs(&rects)
+            .collect()
+    }
+
+    /// The parts' footprint boxes in a grid, for the planner's row by row
+    /// queries of the parts whose footprints may overlap a part's.
+    pub fn footprint_grid(&self) -> broad::Grid {
+        broad::Grid::new(&self.footprint_boxes())
+    }
+
+    /// Every pair of parts whose footprints overlap, found through the broad phase.
+    pub fn overlapping_footprints(&self) -> Vec<(PartId, PartId)> {
+        broad::overlapping_pairs(&self.footprint_boxes())
             .into_iter()
             .map(|(i, j)| (PartId(i), PartId(j)))
             .filter(|&(i, j)| self.footprints_overlap(i, j))
@@ -233,6 +243,21 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         Err(errors) => return (None, errors),
     };
     let mut errors = Vec::new();
+    // The parts before each that may share a face or volume with it: boxes
+    // that meet, heights widened by the tolerance (filtered exactly below).
+    let widened: Vec<Option<([f64; 3], [f64; 3])>> = scene
+        .bounds
+        .iter()
+        .map(|b| {
+            b.map(|b| {
+                let (mut lo, mut hi) = (b.min, b.max);
+                lo[2] -= stack::Z_TOLERANCE;
+                hi[2] += stack::Z_TOLERANCE;
+                (lo, hi)
+            })
+        })
+        .collect();
+    let candidates = broad::meeting_before(&widened);
     for (i, task) in model.program.tasks.iter().enumerate() {
         let (span, claimed) = (task.placement.span, &task.placement.supports);
         let placing = Placing {
@@ -243,7 +268,9 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         let Some(bounds) = scene.bounds[i] else {
             continue;
         };
-        let below = below(model, &scene, i, &bounds);
+        let below_among =
+            |parts: &mut dyn Iterator<Item = usize>| below(model, &scene, &bounds, parts);
+        let below = below_among(&mut candidates[i].iter().copied());
         for b in below.iter().filter(|b| b.in_z) {
             let volume = query::overlap_volume(placing.part, b.stack);
             if volume > query::VOLUME_TOLERANCE {
@@ -262,7 +289,8 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
             .filter(|(_, area)| *area > region::AREA_TOLERANCE)
             .collect();
         if touching.is_empty() {
-            errors.push(floating(&placing, &below));
+            // Measured against everything under it, not only what meets it.
+            errors.push(floating(&placing, &below_among(&mut (0..i))));
             continue;
         }
         claims(model, &scene, &placing, claimed, &touching, &mut errors);
@@ -286,12 +314,17 @@ struct Below<'s> {
     in_z: bool,
 }
 
-/// The table and the parts placed before part `i` whose footprints' bounds
-/// meet its own. Solids whose heights are apart (by more than the tolerance)
+/// The table and those of `parts` (placed before the part whose bounds are
+/// `bounds`) whose footprints' bounds meet its own. Solids whose heights are apart (by more than the tolerance)
 /// share no volume and no face: they are marked, and the exact tests skip
 /// them, as a column of parts, each near all those under it in plan, would
 /// test every pair. (A floating part is still measured against all of them.)
-fn below<'s>(model: &'s Model, scene: &'s Scene, i: usize, bounds: &Aabb) -> Vec<Below<'s>> {
+fn below<'s>(
+    model: &'s Model,
+    scene: &'s Scene,
+    bounds: &Aabb,
+    parts: &mut dyn Iterator<Item = usize>,
+) -> Vec<Below<'s>> {
     let table_bounds = scene.table.bounds();
     let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
     let z_meets = |b: Option<Aabb>| {
@@ -309,7 +342,7 @@ fn below<'s>(model: &'s Model, scene: &'s Scene, i: usize, bounds: &Aabb) -> Vec
             in_z: z_meets(table_bounds),
         });
     }
-    for j in 0..i {
+    for j in parts {
         if near(&scene.bounds[j]) {
             below.push(Below {
                 support: Support::Part(PartId(j)),
