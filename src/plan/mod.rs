@@ -10,7 +10,7 @@ pub mod count;
 pub mod enumerate;
 pub(crate) mod error;
 pub(crate) mod graph;
-pub(crate) mod matrices;
+pub mod matrices;
 pub mod poset;
 pub(crate) mod report;
 pub mod sop;
