@@ -144,7 +144,7 @@ pub fn plan(model: &Model, scene: &Scene) -> Steps {
     let mut b = Builder {
         model,
         scene,
-        top: stock_top,
+        top: Tops::new(&stock_top),
         tool: kin::tool_pose(&model.robot, &model.robot.home),
         carried: None,
         steps: Vec::new(),
@@ -182,9 +182,9 @@ pub fn plan(model: &Model, scene: &Scene) -> Steps {
 struct Builder<'a> {
     model: &'a Model,
     scene: &'a Scene,
-    /// The top of each part where it is now (in stock, or placed); `None`
+    /// The top of each part where it is now (in stock, or placed); none
     /// while carried (or for an empty solid).
-    top: Vec<Option<f64>>,
+    top: Tops,
     /// Where the last step leaves the tool.
     tool: ToolPose,
     /// The part in the gripper and its yaw.
@@ -213,12 +213,10 @@ impl Builder<'_> {
     /// carried part's full height below it.
     fn travel_height(&self) -> f64 {
         let top = self
-            .top
-            .iter()
-            .flatten()
-            .copied()
-            .chain(self.scene.table.bounds().map(|b| b.max[2]))
-            .fold(f64::NEG_INFINITY, f64::max);
+            .scene
+            .table
+            .bounds()
+            .map_or(self.top.highest(), |b| b.max[2].max(self.top.highest()));
         let hang = self
             .carried
             .map_or(0.0, |(p, _)| self.scene.shapes[p].grasp.hang);
@@ -291,7 +289,7 @@ impl Builder<'_> {
             step("approach"),
         );
         self.push(StepKind::Descend, grasp, LINE, step("descend"));
-        self.top[part] = None;
+        self.top.set(part, None);
         self.carried = Some((part, stock.yaw));
         let dwell = PathKind::Dwell {
             seconds: self.model.gripper.actuation,
@@ -392,7 +390,8 @@ impl Builder<'_> {
         };
         let open = Some(GripperEvent::Open(PartId(part)));
         self.push_event(StepKind::Release, goal, dwell, step("release"), open);
-        self.top[part] = self.scene.parts[part].bounds().map(|b| b.max[2]);
+        self.top
+            .set(part, self.scene.parts[part].bounds().map(|b| b.max[2]));
         if side {
             self.push(StepKind::Withdraw, start, LINE, step("withdraw"));
         }
@@ -405,6 +404,44 @@ impl Builder<'_> {
 
 /// A straight line at the joints' full limits.
 const LINE: PathKind = PathKind::Linear { scale: 1.0 };
+
+/// The tops of the parts, and the highest of them, kept as they change: a
+/// tree of maxima over the parts (each change and the query O(log n)).
+struct Tops {
+    leaves: usize,
+    tree: Vec<f64>,
+}
+
+impl Tops {
+    fn new(tops: &[Option<f64>]) -> Tops {
+        let leaves = tops.len().next_power_of_two();
+        let mut t = Tops {
+            leaves,
+            tree: vec![f64::NEG_INFINITY; 2 * leaves],
+        };
+        for (i, top) in tops.iter().enumerate() {
+            t.tree[leaves + i] = top.unwrap_or(f64::NEG_INFINITY);
+        }
+        for i in (1..leaves).rev() {
+            t.tree[i] = t.tree[2 * i].max(t.tree[2 * i + 1]);
+        }
+        t
+    }
+
+    fn set(&mut self, part: usize, top: Option<f64>) {
+        let mut i = self.leaves + part;
+        self.tree[i] = top.unwrap_or(f64::NEG_INFINITY);
+        while i > 1 {
+            i /= 2;
+            self.tree[i] = self.tree[2 * i].max(self.tree[2 * i + 1]);
+        }
+    }
+
+    /// The highest top (−∞ for none).
+    fn highest(&self) -> f64 {
+        self.tree.get(1).copied().unwrap_or(f64::NEG_INFINITY)
+    }
+}
 
 fn lifted(pose: ToolPose, z: f64) -> ToolPose {
     ToolPose {
