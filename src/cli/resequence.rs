@@ -28,7 +28,7 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
     };
     let total = plan
         .sequence_count()
-        .map_or("uncounted".to_string(), |c| c.to_string());
+        .map_or("uncounted".to_string(), crate::reseq::amount);
     if options.count {
         let Some(count) = plan.sequence_count() else {
             say!("error: the feasible programs are too many to count (see the warning above)");
@@ -110,7 +110,9 @@ fn refuse(refused: Refused) -> ExitCode {
         Refused::TooMany { total, remaining } => {
             match (total, remaining) {
                 (Some(total), Some(remaining)) => say!(
-                    "error: the assembly has {total} feasible programs; writing {remaining} files would not end soon"
+                    "error: the assembly has {} feasible programs; writing {} files would not end soon",
+                    crate::reseq::amount(&total),
+                    crate::reseq::amount(&remaining)
                 ),
                 _ => say!(
                     "error: the assembly has too many feasible programs to count; writing them all would not end soon"

@@ -19,6 +19,6 @@ mod output;
 mod program;
 mod run;
 
-pub use output::{Index, ProgramNames, volumes, workers, write_programs};
+pub use output::{Index, ProgramNames, amount, volumes, workers, write_programs};
 pub use program::{Failure, Program, larger_first, program, reordered};
 pub use run::{Choice, Outcome, PROGRAM_GUARD, Refused, Selection, Stopped, choose, compile_all};

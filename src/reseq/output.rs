@@ -12,6 +12,23 @@ use num_bigint::BigUint;
 
 /// The parts' volumes in the taught order, cubic metres (0 for a solid that
 /// cannot be built): what the larger-first rule orders by.
+/// A number of programs as a message says it: in full up to 40 digits,
+/// beyond as its leading digits and its size (10 000 free parts have a
+/// 35 660-digit number of sequences: `2.846e35659 (35660 digits)`).
+pub fn amount(n: &BigUint) -> String {
+    let digits = n.to_string();
+    if digits.len() <= ProgramNames::MOST_DIGITS {
+        return digits;
+    }
+    format!(
+        "{}.{}e{} ({} digits)",
+        &digits[..1],
+        &digits[1..4],
+        digits.len() - 1,
+        digits.len()
+    )
+}
+
 pub fn volumes(model: &Model) -> Vec<f64> {
     model
         .parts
@@ -36,7 +53,7 @@ pub struct ProgramNames {
 }
 
 impl ProgramNames {
-    const MOST_DIGITS: usize = 40;
+    pub const MOST_DIGITS: usize = 40;
 
     /// The names for a run of `count` programs out of `total` feasible
     /// sequences (`None`: too many to count).
@@ -153,6 +170,15 @@ pub fn write_programs(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn amounts_beyond_forty_digits_are_abbreviated() {
+        assert_eq!(amount(&BigUint::from(840u32)), "840");
+        let forty = BigUint::from(10u32).pow(39);
+        assert_eq!(amount(&forty), forty.to_string());
+        let big = BigUint::from(28_462u32) * BigUint::from(10u32).pow(35_655);
+        assert_eq!(amount(&big), "2.846e35659 (35660 digits)");
+    }
 
     #[test]
     fn names_pad_to_the_digits_of_the_total_and_number_by_place_beyond_forty() {
