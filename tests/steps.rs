@@ -172,46 +172,38 @@ fn a_collision_is_data_naming_its_task_operation_and_obstacle() {
     assert_eq!(steps[hit.step].kind, StepKind::Via);
 }
 
-/// Two independent parts; P2's taught `move` passes through where P1 ends.
+/// The two-part cell of `tests/ui/kin/collision_on_the_way.asm` with two
+/// independent parts: P2's taught `move` passes through where P1 ends.
 /// Taught (P2 first) it is clear; in the order P1, P2 it collides.
-const DETOUR: &str = r#"units mm deg
-
-part P1 = box(40, 40, 20)
-part P2 = box(40, 40, 10)
-
-workcell Cell {
-  table Table = box(1600, 1600, 20) @ translate(-800, -800, -20)
-  robot Arm cylindrical {
-    d1 600
-    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
-    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
-    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
-    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
-  }
-  gripper Grip opening 0..130 actuation 0.2 s
-  stock P1 at (-300, 300, 0)
-  stock P2 at (-200, 300, 0)
-  home theta1 0, a2 300, d3 0, roll 0
-}
-
-program Detour on Cell {
-  AT1 "P2 beside" {
+fn detour() -> String {
+    let path = format!(
+        "{}/tests/ui/kin/collision_on_the_way.asm",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).expect("the golden input");
+    let cell = &text[..text.find("program ").expect("a program")];
+    format!(
+        "{cell}program Detour on Cell {{
+  AT1 \"P2 beside\" {{
     pick P2
     move P2 via (255, -15, 5) to (350, 150, 100)
     place P2 on Table at (350, 150, 0)
-  }
+  }}
 
-  AT2 "P1 in the way" {
+  AT2 \"P1 in the way\" {{
     pick P1
     place P1 on Table at (250, -20, 0)
-  }
+  }}
+}}
+"
+    )
 }
-"#;
 
 #[test]
 fn resequencing_drops_the_colliding_move_from_the_collision_data() {
-    let file = SourceFile::new("detour.asm", DETOUR);
-    let ast = asmc::syntax::parse(DETOUR).expect("parses");
+    let text = detour();
+    let file = SourceFile::new("detour.asm", text.as_str());
+    let ast = asmc::syntax::parse(&text).expect("parses");
     let (_, plan, _) = asmc::plan(&file).expect("plans");
     assert_eq!(
         plan.sequence_count().map(|c| c.to_string()).as_deref(),
