@@ -78,8 +78,16 @@ proptest! {
         prop_assert_eq!(plan.sequence_count().map(|c| c.to_string()), Some(seen.len().to_string()));
 
         for order in seen.iter().take(6) {
-            let p = asmc::reseq::program(&ast, &plan, order, "1");
-            let Ok(p) = p else { return Err(TestCaseError::fail(format!("{order:?} does not compile:\n{text}"))) };
+            let p = match asmc::reseq::program(&ast, &plan, order, "1") {
+                Ok(p) => p,
+                // The robot's own bodies may not fit in an order the parts
+                // allow: the gripper's body beside a part placed earlier.
+                Err(f) if f.diagnostics.iter().all(|d| {
+                    d.code().is_some_and(|c| c.to_string() == "asmc::E0304")
+                        && !d.to_string().starts_with("`P")
+                }) => continue,
+                Err(_) => return Err(TestCaseError::fail(format!("{order:?} does not compile:\n{text}"))),
+            };
             let Ok((model, trajectory, _)) = asmc::compile(&SourceFile::new("re.asm", p.text)) else {
                 return Err(TestCaseError::fail("the emitted program compiles"));
             };

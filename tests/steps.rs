@@ -4,9 +4,7 @@
 //! colliding taught `move` dropped by resequencing from that data.
 
 use asmc::diagnostics::SourceFile;
-use asmc::sema::model::PartId;
 use asmc::traj::KinError;
-use asmc::traj::collide::Obstacle;
 use asmc::traj::steps::{GripperEvent, PathKind, StepKind};
 
 const EXAMPLES: [&str; 5] = ["sample4", "random8", "best7", "worst7", "pendulum"];
@@ -166,8 +164,7 @@ fn a_collision_is_data_naming_its_task_operation_and_obstacle() {
     };
     // AT2's second operation, the `move` (its via step), meets P1.
     assert_eq!((hit.task, hit.op), (1, 1));
-    assert_eq!(hit.carried, PartId(1));
-    assert_eq!(hit.other, Obstacle::Part(PartId(0)));
+    assert_eq!((hit.what.as_str(), hit.other.as_str()), ("P2", "P1"));
     let (_, steps, _) = asmc::motion_steps(&file).expect("steps");
     assert_eq!(steps[hit.step].kind, StepKind::Via);
 }

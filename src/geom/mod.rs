@@ -9,9 +9,11 @@
 pub mod broad;
 pub mod build;
 pub(crate) mod error;
+pub mod mesh;
 pub mod query;
 pub mod region;
 pub(crate) mod stack;
+pub mod stl;
 
 pub use error::GeomError;
 pub use region::Region;

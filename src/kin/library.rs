@@ -26,6 +26,10 @@ pub struct Entry {
     pub tool: Frame,
     /// The joint values a program starts from when it gives no `home`.
     pub home: Vec<f64>,
+    /// The radii of its links as bars (the base's, then one per joint),
+    /// taken off the maker's dimension drawings: the checked shape is a
+    /// capsule around each link's axis, a little larger than the casting.
+    pub radii: Vec<f64>,
 }
 
 /// A joint's name and limits (SI).
@@ -67,13 +71,21 @@ pub fn get(name: &str) -> Option<Entry> {
             "Universal Robots UR3e",
             ur::UR3E,
             [180.0, 180.0, 180.0, 360.0, 360.0, 360.0],
+            [0.064, 0.064, 0.045, 0.04, 0.032, 0.032, 0.032],
         ),
-        "ur5e" => universal("ur5e", "Universal Robots UR5e", ur::UR5E, [180.0; 6]),
+        "ur5e" => universal(
+            "ur5e",
+            "Universal Robots UR5e",
+            ur::UR5E,
+            [180.0; 6],
+            [0.075, 0.075, 0.06, 0.045, 0.045, 0.045, 0.045],
+        ),
         "ur10e" => universal(
             "ur10e",
             "Universal Robots UR10e",
             ur::UR10E,
             [120.0, 120.0, 180.0, 180.0, 180.0, 180.0],
+            [0.095, 0.095, 0.075, 0.06, 0.05, 0.05, 0.05],
         ),
         "irb120" => irb120(),
         "kr6_r900" => kr6_r900(),
@@ -107,7 +119,16 @@ fn revolute(name: &'static str, range: (f64, f64), vmax: f64, amax: f64) -> Join
 /// 360°/s; UR5e 180°/s; UR10e base and shoulder 120°/s, the rest 180°/s).
 /// Acceleration: UR publishes none as a limit; the default is URScript's
 /// `movej` default joint acceleration, 1.4 rad/s² (URScript manual, e-Series).
-fn universal(name: &'static str, title: &'static str, g: ur::Ur, speeds: [f64; 6]) -> Entry {
+/// Link radii: the footprints (UR3e Ø128 mm, UR5e Ø149 mm, UR10e Ø190 mm)
+/// for the base and shoulder, the arm tubes and wrists from the data sheets'
+/// dimension drawings, rounded up.
+fn universal(
+    name: &'static str,
+    title: &'static str,
+    g: ur::Ur,
+    speeds: [f64; 6],
+    radii: [f64; 7],
+) -> Entry {
     let names = ["base", "shoulder", "elbow", "wrist1", "wrist2", "wrist3"];
     let joints = names
         .iter()
@@ -144,6 +165,7 @@ fn universal(name: &'static str, title: &'static str, g: ur::Ur, speeds: [f64; 6
         tool: Frame::identity(),
         // UR's "home" of the ROS drivers: the arm upright-folded, the tool down.
         home: [0.0, -90.0, 90.0, -90.0, -90.0, 0.0].map(deg).to_vec(),
+        radii: radii.to_vec(),
     }
 }
 
@@ -190,7 +212,16 @@ fn irb120() -> Entry {
         ("axis6", (-400.0, 400.0), 420.0),
     ];
     let home = [0.0, 0.0, 0.0, 0.0, 30.0, 0.0];
-    spherical_wrist("irb120", "ABB IRB 120-3/0.6", opw::IRB120, spec, home)
+    // The base 180 mm square, the arms' castings about 120 and 100 mm across.
+    let radii = [0.09, 0.09, 0.06, 0.05, 0.04, 0.04, 0.04];
+    spherical_wrist(
+        "irb120",
+        "ABB IRB 120-3/0.6",
+        opw::IRB120,
+        spec,
+        home,
+        radii,
+    )
 }
 
 /// KUKA KR 6 R900 sixx (KR AGILUS). Specification KR AGILUS sixx, KUKA
@@ -209,7 +240,17 @@ fn kr6_r900() -> Entry {
         ("a6", (-350.0, 350.0), 615.0),
     ];
     let home = [0.0, -90.0, 90.0, 0.0, 30.0, 0.0];
-    spherical_wrist("kr6_r900", "KUKA KR 6 R900 sixx", opw::KR6_R900, spec, home)
+    // The base 320 mm square (its round part about 200 mm), the link arm
+    // about 140 mm across, the arm 120 mm, the wrist 90 mm.
+    let radii = [0.1, 0.1, 0.07, 0.06, 0.045, 0.045, 0.045];
+    spherical_wrist(
+        "kr6_r900",
+        "KUKA KR 6 R900 sixx",
+        opw::KR6_R900,
+        spec,
+        home,
+        radii,
+    )
 }
 
 /// A spherical-wrist arm: its joints (name, range and top speed in degrees,
@@ -221,6 +262,7 @@ fn spherical_wrist(
     g: opw::Opw,
     spec: [(&'static str, (f64, f64), f64); 6],
     home: [f64; 6],
+    radii: [f64; 7],
 ) -> Entry {
     Entry {
         name,
@@ -233,6 +275,7 @@ fn spherical_wrist(
         solver: Solver::Opw(g),
         tool: Frame::identity(),
         home: home.map(deg).to_vec(),
+        radii: radii.to_vec(),
     }
 }
 
@@ -290,6 +333,9 @@ fn ls6_602() -> Entry {
         solver: Solver::Chain,
         tool: Frame::identity(),
         home: vec![0.0, deg(90.0), 0.0, 0.0],
+        // The base column about 150 mm across, arm #1 120 mm, arm #2 100
+        // mm, the quill (the ball screw spline) 20 mm.
+        radii: vec![0.075, 0.06, 0.05, 0.01, 0.01],
     }
 }
 
@@ -319,8 +365,14 @@ fn thesis_cylindrical() -> Entry {
         solver: Solver::Cylindrical { d1 },
         tool: super::downward_tool([0.0; 3]),
         home: vec![0.0, 0.3, 0.0, 0.0],
+        radii: CYLINDRICAL_RADII.to_vec(),
     }
 }
+
+/// The radii of the cylindrical robot's links as bars: the column 40 mm,
+/// the arm 20 mm, the quill 10 mm (the thesis gives no dimensions: these are
+/// the pictures' proportions, the column 80 mm across).
+pub const CYLINDRICAL_RADII: [f64; 5] = [0.04, 0.02, 0.02, 0.01, 0.01];
 
 /// The cylindrical robot's chain: Trans(0,0,d1) Rot(z,θ1) Trans(a2,0,0)
 /// Trans(0,0,−d3) [Rot(z,roll)], with `joints` 3 or 4.

@@ -129,6 +129,7 @@ pub(super) fn serial(
         tool: Frame::identity(),
         home: Vec::new(),
         meshes: Vec::new(),
+        link_radii: Vec::new(),
     })
 }
 
@@ -234,6 +235,7 @@ pub(super) fn dh(
         tool: Frame::identity(),
         home: Vec::new(),
         meshes: Vec::new(),
+        link_radii: Vec::new(),
     })
 }
 

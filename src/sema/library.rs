@@ -95,6 +95,7 @@ pub(super) fn from_library(
         tool: entry.tool,
         home: entry.home,
         meshes: Vec::new(),
+        link_radii: entry.radii,
     })
 }
 

@@ -25,6 +25,9 @@ pub struct Model {
     pub robot: Robot,
     pub gripper: Gripper,
     pub program: Program,
+    /// The distance kept between everything in free motion, m (the cell's
+    /// `clearance`; 0 when none is given).
+    pub clearance: f64,
 }
 
 impl Model {
@@ -189,6 +192,10 @@ pub struct Robot {
     pub config: Option<ConfigChoice>,
     /// The links' geometry from a URDF (for drawing and collision checks).
     pub meshes: Vec<crate::kin::urdf::LinkMesh>,
+    /// The radius of each link drawn and checked as a bar (the base's, then
+    /// one per joint: the link it moves), where the maker's drawings give
+    /// them; empty for a radius from the arm's length.
+    pub link_radii: Vec<f64>,
     pub span: Span,
 }
 
@@ -255,7 +262,43 @@ pub struct Gripper {
     pub opening: (f64, f64),
     /// Time to close or open, seconds.
     pub actuation: f64,
+    /// Its shape, for the collision checks.
+    pub shape: GripperShape,
     pub span: Span,
+}
+
+/// A parallel gripper's shape in the tool frame (whose z points from the
+/// gripper to the part): a body, and two fingers under it that close on the
+/// part's narrower side. The fingertips reach `reach` below the grasp point
+/// (at most half the part's height), so the body's underside is
+/// `finger[2] − reach` above it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GripperShape {
+    /// Width (along the jaws), depth and height of the body, m.
+    pub body: [f64; 3],
+    /// Thickness (along the jaws), width and length of a finger, m.
+    pub finger: [f64; 3],
+    /// How far the fingertips reach below the grasp point, m.
+    pub reach: f64,
+}
+
+impl GripperShape {
+    /// The shape of a gripper that opens to `opening` when none is given:
+    /// 5 mm fingers 20 mm wide and 30 mm long reaching 5 mm down, on a body
+    /// 40 mm deep and high as wide as the open jaws.
+    pub fn default_for(opening: f64) -> GripperShape {
+        let finger = [0.005, 0.02, 0.03];
+        GripperShape {
+            body: [opening + 2.0 * finger[0], 0.04, 0.04],
+            finger,
+            reach: 0.005,
+        }
+    }
+
+    /// How far the gripper rises above the grasp point, m.
+    pub fn height(&self) -> f64 {
+        self.finger[2] - self.reach + self.body[2]
+    }
 }
 
 /// The taught program.

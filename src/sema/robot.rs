@@ -116,6 +116,7 @@ pub fn check_robot(
         tool: built.tool,
         home: built.home,
         meshes: built.meshes,
+        link_radii: built.link_radii,
         config,
         span,
     })
@@ -132,6 +133,8 @@ pub struct Built {
     pub home: Vec<f64>,
     /// The links' geometry, where a URDF gives it.
     pub meshes: Vec<crate::kin::urdf::LinkMesh>,
+    /// The radii of the links as bars, where the maker's drawings give them.
+    pub link_radii: Vec<f64>,
 }
 
 fn gather<'a>(robot: &'a ast::Robot, units: &Units, errors: &mut Vec<SemaError>) -> Members<'a> {

@@ -122,6 +122,7 @@ pub(super) fn from_urdf(b: Block<'_>, units: &Units, errors: &mut Vec<SemaError>
         tool: crate::kin::Frame::identity(),
         home: Vec::new(),
         meshes: chain.meshes,
+        link_radii: Vec::new(),
     })
 }
 

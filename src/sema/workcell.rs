@@ -1,7 +1,7 @@
 //! The workcell: table, robot, gripper, stock poses and home.
 
 use super::error::SemaError;
-use super::model::{Gripper, Joint, JointKind, Pose, Robot, RobotKind, Table};
+use super::model::{Gripper, GripperShape, Joint, JointKind, Pose, Robot, RobotKind, Table};
 use super::robot::{Built, joint_kind};
 use super::solids::Solids;
 use super::units::{Kind, Units};
@@ -337,6 +337,7 @@ fn check_gripper(
         name: name.name.clone(),
         opening: opening.map_or((0.0, 0.0), |(r, _)| r),
         actuation: actuation.map_or(0.0, |(t, _)| t),
+        shape: GripperShape::default_for(opening.map_or(0.0, |(r, _)| r.1)),
         span,
     }
 }
@@ -491,5 +492,6 @@ pub(super) fn check_cylindrical(
         tool: crate::kin::downward_tool([0.0; 3]),
         home: Vec::new(),
         meshes: Vec::new(),
+        link_radii: crate::kin::library::CYLINDRICAL_RADII[..=n].to_vec(),
     })
 }

@@ -49,13 +49,13 @@ pub enum KinError {
         span: Span,
     },
 
-    #[error("`{carried}` hits `{other}` during `{step}`")]
+    #[error("`{what}` hits `{other}` during `{step}`")]
     #[diagnostic(code(asmc::E0304))]
     Collision {
-        carried: String,
+        what: String,
         other: String,
         step: String,
-        #[label("`{carried}` meets `{other}` {at}")]
+        #[label("`{what}` meets `{other}` {at}")]
         span: Span,
         at: String,
         #[help]

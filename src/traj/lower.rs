@@ -5,13 +5,14 @@
 //! 2. [`solve::solve`]: the steps → joint values (inverse kinematics);
 //! 3. [`time`]: the joint values → segments, each time-optimal under the joints' limits;
 //! 4. [`cycle_bound`]: the cycle must stay under [`MAX_CYCLE`];
-//! 5. [`collide::first_collision`]: the carried part must meet nothing present.
+//! 5. [`collide::check`]: nothing that moves may meet anything (continuously,
+//!    with the cell's clearance in free motion).
 //!
 //! Each pass stops at its first failure; the diagnostic is the failure that
 //! comes first in the program, whichever pass found it, so that it reads as
 //! if the robot had run the program to that point.
 
-use super::collide::{self, Collision, Obstacle};
+use super::collide::{self, Collision};
 use super::error::KinError;
 use super::profile::{Limits, Profile, min_time};
 use super::solve::{self, Solution};
@@ -53,8 +54,9 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     if let Some((at, e)) = cycle_bound(&trajectory, solved_steps) {
         failures.push(((at, 0), e));
     }
-    if let Some(hit) = collide::first_collision(model, scene, &trajectory) {
-        failures.push(((hit.step, 1), collision_error(model, &trajectory, hit)));
+    let checked = collide::check(model, scene, &trajectory, model.clearance);
+    if let Some(hit) = checked.collision {
+        failures.push(((hit.step, 1), collision_error(&trajectory, hit)));
     }
     match failures.into_iter().min_by_key(|(at, _)| *at) {
         Some((_, e)) => Err(vec![e]),
@@ -192,19 +194,19 @@ pub fn cycle_bound(trajectory: &Trajectory, solved: usize) -> Option<(usize, Kin
 }
 
 /// The diagnostic of a collision.
-fn collision_error(model: &Model, trajectory: &Trajectory, hit: Collision) -> KinError {
+fn collision_error(trajectory: &Trajectory, hit: Collision) -> KinError {
     let step = &trajectory.steps[hit.step];
-    let other = match hit.other {
-        Obstacle::Table => model.table.name.clone(),
-        Obstacle::Part(p) => model.part(p).name.clone(),
-    };
     KinError::Collision {
-        carried: model.part(hit.carried).name.clone(),
-        other,
+        what: hit.what.clone(),
+        other: hit.other.clone(),
         step: step.label.clone(),
         span: step.span,
-        at: format!("near ({}) mm", hit.at.map(mm).join(", ")),
-        help: "the path of the carried part crosses a solid already there; add a `via` point above it, or change the order".into(),
+        at: format!(
+            "at {} s, near ({}) mm",
+            crate::base::rounded(hit.time, 3),
+            hit.at.map(mm).join(", ")
+        ),
+        help: "the path crosses a solid already there; add a `via` point around it, or change the order".into(),
         hit,
     }
 }

@@ -6,6 +6,7 @@ pub mod collide;
 pub(crate) mod error;
 pub(crate) mod lower;
 pub mod profile;
+pub mod rrt;
 pub mod solve;
 pub mod steps;
 pub mod validate;
@@ -40,6 +41,13 @@ pub struct Line {
     pub to: Frame,
     pub profile: Profile,
     pub nodes: Vec<Vec<f64>>,
+}
+
+impl Line {
+    /// The distance the tool travels.
+    pub fn length(&self) -> f64 {
+        (self.to.translation.vector - self.from.translation.vector).norm()
+    }
 }
 
 /// One segment of the trajectory.
@@ -128,29 +136,9 @@ impl Trajectory {
                 (q, qd, qdd)
             }
             Motion::Linear(line) => {
-                let Line {
-                    from,
-                    to,
-                    profile,
-                    nodes,
-                } = line.as_ref();
-                let length = (to.translation.vector - from.translation.vector).norm();
-                let at = |u: f64| -> Vec<f64> {
-                    let f = if length > 0.0 {
-                        (u / length).clamp(0.0, 1.0)
-                    } else {
-                        1.0
-                    };
-                    // The thesis robot's closed form is continuous along a
-                    // line: its seed only picks θ1's and the roll's turn, and
-                    // the segment's start has always picked it.
-                    let seed = match self.robot.kind {
-                        crate::sema::model::RobotKind::Cylindrical { .. } => s.from.clone(),
-                        _ => node_at(nodes, f),
-                    };
-                    kin::inverse(&self.robot, &solve::along(from, to, f), &seed).unwrap_or(seed)
-                };
-                let (u, ud, udd) = profile.at(t);
+                let length = line.length();
+                let at = |u: f64| self.on_line(s, line, u);
+                let (u, ud, udd) = line.profile.at(t);
                 // dq/du and d²q/du² by central differences along the line,
                 // the stencil kept inside it near its ends; a step of 0.1 mm
                 // (or a thousandth of the line) keeps rounding out of q''.
@@ -167,6 +155,39 @@ impl Trajectory {
                 (q0, qd, qdd)
             }
         }
+    }
+
+    /// Joint values of segment `i` at local time `t` (what [`Trajectory::state`]
+    /// gives first, alone).
+    pub fn positions(&self, i: usize, t: f64) -> Vec<f64> {
+        let s = &self.segments[i];
+        match &s.motion {
+            Motion::Dwell => s.from.clone(),
+            Motion::Joint { profiles } => profiles
+                .iter()
+                .zip(&s.from)
+                .map(|(p, q)| q + p.at(t).0)
+                .collect(),
+            Motion::Linear(line) => self.on_line(s, line, line.profile.at(t).0),
+        }
+    }
+
+    /// The joint values `u` along a segment's line.
+    fn on_line(&self, s: &Segment, line: &Line, u: f64) -> Vec<f64> {
+        let length = line.length();
+        let f = if length > 0.0 {
+            (u / length).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        // The thesis robot's closed form is continuous along a line: its seed
+        // only picks θ1's and the roll's turn, and the segment's start has
+        // always picked it.
+        let seed = match self.robot.kind {
+            crate::sema::model::RobotKind::Cylindrical { .. } => s.from.clone(),
+            _ => node_at(&line.nodes, f),
+        };
+        kin::inverse(&self.robot, &solve::along(&line.from, &line.to, f), &seed).unwrap_or(seed)
     }
 
     /// The number of samples at `rate` Hz (see [`Trajectory::samples`]),

@@ -210,6 +210,24 @@ impl Profile {
         self.duration
     }
 
+    /// The highest speed of the motion: it is reached where a phase ends
+    /// (the acceleration changes sign only there).
+    pub fn peak_speed(&self) -> f64 {
+        self.starts
+            .iter()
+            .map(|&(_, _, v)| v.abs())
+            .chain(
+                self.phases
+                    .last()
+                    .zip(self.starts.last())
+                    .map(|(p, &(t0, _, v0))| {
+                        let tau = self.duration - t0;
+                        (v0 + p.a0 * tau + p.jerk * tau * tau / 2.0).abs()
+                    }),
+            )
+            .fold(0.0, f64::max)
+    }
+
     /// Position (from the start), velocity and acceleration at time `t`.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         if self.phases.is_empty() {

@@ -4,15 +4,15 @@
 //!
 //! A link is drawn from its URDF geometry, the visual one where it has one
 //! that can be drawn, else its collision one: boxes, cylinders, spheres and capsules as meshes
-//! made here, STL files read (under the bounds of [`super::stl`]). A mesh
+//! made here, STL files read (under the bounds of [`crate::geom::stl`]). A mesh
 //! that cannot be drawn (another format, a broken or too large file) is left
 //! out with the warning W0501. Where a joint has nothing left to draw (a
 //! library, DH or `serial` robot, a URDF without geometry), it is drawn as a
 //! bar: a capsule from its origin to the next joint's (to the flange for the
 //! last), with a short cylinder along its axis for the joint itself.
 
-use super::mesh::{Mesh, along};
-use super::stl;
+use crate::geom::mesh::{Mesh, along};
+use crate::geom::stl;
 use crate::kin::urdf::{Geometry, LinkMesh, Role};
 use crate::kin::{self, Frame};
 use crate::sema::model::Robot;

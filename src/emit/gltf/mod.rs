@@ -10,8 +10,7 @@
 //! root).
 
 mod links;
-pub mod mesh;
-pub mod stl;
+pub use crate::geom::{mesh, stl};
 
 pub use links::{MAX_SCENE_TRIANGLES, MeshNotDrawn, bar_radius};
 

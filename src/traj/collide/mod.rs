@@ -1,0 +1,557 @@
+//! The collision pass: along every segment, every body that moves (the
+//! robot's links, its gripper, the part it carries) must keep clear of the
+//! table, of every part present at that moment (in stock or placed) and of
+//! the robot's other links, by the cell's clearance in free motion.
+//!
+//! The check is continuous, by conservative advancement: at a time `t` the
+//! distance `d` of each pair is measured (parry3d; a box distance where it is
+//! far), and no point of a body can move faster than `Σ reach_j · v_j`
+//! ([`bodies::Body::speed`]) with `v_j` the fastest joint `j` goes in the
+//! segment; so nothing can meet before `t + (d − margin) / (V_a + V_b)`, the
+//! next time measured. A pair closer than [`TOUCH`] (beyond the margin) is a
+//! collision. No wall is thin enough to be passed between two measurements.
+//!
+//! Allowed contacts are few: the gripper with the part of its task (from
+//! the pick's descent to the place's retreat), the carried part with what
+//! it touches in its stock pose (while grasped and lifted) and in its goal
+//! (while it descends to the insertion and is inserted), a link with its neighbours, the base with the table.
+
+pub mod bodies;
+pub mod shapes;
+
+use super::steps::{GripperEvent, Step, StepKind};
+use super::{Motion, Segment, Trajectory};
+use crate::geom::Scene;
+use crate::sema::model::Model;
+use bodies::{Body, Frames, Jaws, OPEN_GAP, Placed};
+use nalgebra::Vector3;
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::Isometry;
+use parry3d_f64::query;
+use parry3d_f64::shape::SharedShape;
+
+/// Two bodies closer than this (0.1 mm) touch.
+pub const TOUCH: f64 = 1e-4;
+/// Beyond this (50 mm) the distance of two boxes stands for their bodies'.
+const FAR: f64 = 0.05;
+/// Beyond this (10 mm) the distance of two hulls stands for their bodies'.
+const NEAR: f64 = 0.01;
+/// The most distance measurements along one segment.
+const MAX_MEASUREMENTS: usize = 200_000;
+
+/// A collision, as data: which step, what meets what, when and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Collision {
+    /// The index of the step (in [`Trajectory::steps`]).
+    pub step: usize,
+    /// Its task and operation (indices in the program and the task).
+    pub task: usize,
+    pub op: usize,
+    /// What moves into what: a link (`Arm/elbow`), the gripper
+    /// (`Grip/finger 1`), a part's name; the other may be the table.
+    pub what: String,
+    pub other: String,
+    /// When, from the start of the cycle, s.
+    pub time: f64,
+    /// Near where, m: the middle of the two bodies' shared box.
+    pub at: [f64; 3],
+}
+
+/// The nearest two bodies came in one task (or the return home).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Nearest {
+    pub task: Option<usize>,
+    /// Their distance, m (0 for allowed contacts, which are not counted).
+    pub distance: f64,
+    pub what: String,
+    pub other: String,
+}
+
+/// What the pass found: the first collision, if any, and for each task the
+/// nearest approach up to it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Report {
+    pub collision: Option<Collision>,
+    pub nearest: Vec<Nearest>,
+}
+
+/// Check the trajectory in time order, up to its first collision;
+/// `clearance` is the distance kept in free motion (approach, via,
+/// transfer, rotate, home).
+pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f64) -> Report {
+    let mut c = Checker::new(model, scene, trajectory);
+    let mut report = Report::default();
+    let mut segments = trajectory.segments.iter().enumerate().peekable();
+    let mut start = 0.0;
+    for (index, step) in trajectory.steps.iter().enumerate() {
+        while let Some((i, segment)) = segments.next_if(|(_, s)| s.step == index) {
+            let margin = if free_motion(step) { clearance } else { 0.0 };
+            let hit = c.segment(step, i, segment, margin, start, &mut report.nearest);
+            start += segment.duration;
+            if let Some((what, other, time, at)) = hit {
+                report.collision = Some(Collision {
+                    step: index,
+                    task: step.task.unwrap_or(0),
+                    op: step.op.unwrap_or(0),
+                    what,
+                    other,
+                    time,
+                    at,
+                });
+                return report;
+            }
+        }
+        match step.gripper {
+            Some(GripperEvent::Close(part)) => c.state[part.0] = State::Carried,
+            Some(GripperEvent::Open(part)) => c.state[part.0] = State::Placed,
+            None => {}
+        }
+    }
+    report
+}
+
+/// Whether a step moves through free space (the margin applies), rather
+/// than into or out of contact.
+fn free_motion(step: &Step) -> bool {
+    matches!(
+        step.kind,
+        StepKind::Approach | StepKind::Via | StepKind::Transfer | StepKind::Rotate | StepKind::Home
+    )
+}
+
+/// Where a part is.
+#[derive(Clone, Copy, PartialEq)]
+enum State {
+    InStock,
+    Carried,
+    Placed,
+}
+
+/// What a moving body may meet: the table, or a part where it is.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Obstacle {
+    Table,
+    Part(usize),
+}
+
+/// A moving body's role in the allowed contacts.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Role {
+    Link(usize),
+    Gripper,
+    Carried,
+}
+
+struct Checker<'a> {
+    model: &'a Model,
+    scene: &'a Scene,
+    trajectory: &'a Trajectory,
+    table: Option<shapes::Solid>,
+    /// Each part in its own frame.
+    parts: Vec<Option<shapes::Solid>>,
+    state: Vec<State>,
+    /// The robot's links, and their ranks (in the order of the links that
+    /// have bodies: consecutive ranks are neighbours).
+    links: Vec<Body>,
+    ranks: Vec<usize>,
+    last_rank: usize,
+    /// Whether the bodies of a rank are a slide (a bar along a sliding
+    /// joint). Links with only slides between them are neighbours: a stroke
+    /// of zero brings them level (the thesis robot's gripper at d3 = 0 is at
+    /// its arm, at a2 = 0 at its column), and the robot's own design keeps
+    /// them apart.
+    slides: Vec<bool>,
+}
+
+impl<'a> Checker<'a> {
+    fn new(model: &'a Model, scene: &'a Scene, trajectory: &'a Trajectory) -> Checker<'a> {
+        let (links, _unread) = bodies::links(&model.robot, &model.gripper.shape);
+        let mut distinct: Vec<usize> = links.iter().map(|b| b.link).collect();
+        distinct.sort_unstable();
+        distinct.dedup();
+        let ranks: Vec<usize> = links
+            .iter()
+            .map(|b| distinct.partition_point(|&l| l < b.link))
+            .collect();
+        let mut slides = vec![false; distinct.len() + 1];
+        for (b, &r) in links.iter().zip(&ranks) {
+            slides[r] = b.slide;
+        }
+        Checker {
+            model,
+            scene,
+            trajectory,
+            table: shapes::solid(&scene.table),
+            parts: scene
+                .shapes
+                .iter()
+                .map(|s| shapes::solid(&s.local))
+                .collect(),
+            state: vec![State::InStock; model.parts.len()],
+            last_rank: distinct.len().saturating_sub(1),
+            slides,
+            links,
+            ranks,
+        }
+    }
+
+    /// The pose of part `p` where it is (not while carried).
+    fn part_pose(&self, p: usize) -> Option<Isometry<f64>> {
+        match self.state[p] {
+            State::InStock => Some(shapes::pose_iso(&self.model.parts[p].stock)),
+            State::Placed => Some(shapes::pose_iso(&self.scene.shapes[p].final_pose)),
+            State::Carried => None,
+        }
+    }
+
+    fn obstacle_name(&self, o: Obstacle) -> String {
+        match o {
+            Obstacle::Table => self.model.table.name.clone(),
+            Obstacle::Part(p) => self.model.parts[p].name.clone(),
+        }
+    }
+
+    /// The part of a step's task (the last task's for the return home).
+    fn task_part(&self, step: &Step) -> Option<usize> {
+        let tasks = &self.model.program.tasks;
+        step.task
+            .map_or(tasks.last(), |t| tasks.get(t))
+            .map(|t| t.part.0)
+    }
+
+    /// The gripper and the carried part at a segment.
+    fn tool_bodies(&self, step: &Step, segment: &Segment) -> Vec<(Body, Role)> {
+        let robot = &self.model.robot;
+        let shape = &self.model.gripper.shape;
+        let part = self.task_part(step);
+        let grasp = part.map(|p| self.scene.shapes[p].grasp);
+        let jaws = grasp.map_or(
+            Jaws {
+                gap: self.model.gripper.opening.1,
+                along_x: true,
+                reach: shape.reach,
+            },
+            |g| {
+                let b = self.scene.shapes[part.unwrap_or(0)].local.bounds();
+                let along_x = b.is_none_or(|b| b.max[0] - b.min[0] <= b.max[1] - b.min[1]);
+                let open = (g.width + 2.0 * OPEN_GAP).min(self.model.gripper.opening.1);
+                Jaws {
+                    gap: if segment.closed {
+                        g.width
+                    } else {
+                        open.max(g.width)
+                    },
+                    along_x,
+                    reach: shape.reach.min(g.hang / 2.0),
+                }
+            },
+        );
+        let link = self.links.iter().map(|b| b.link).max().unwrap_or(0) + 1;
+        let mut out: Vec<(Body, Role)> =
+            bodies::gripper(robot, &self.model.gripper.name, shape, jaws, link)
+                .into_iter()
+                .map(|b| (b, Role::Gripper))
+                .collect();
+        if let Some(p) = step.carried
+            && let Some(solid) = &self.parts[p.0]
+        {
+            let mut body = bodies::rigid(
+                robot,
+                &self.model.parts[p.0].name,
+                bodies::Mount::Tool,
+                held(&self.scene.shapes[p.0].grasp.point),
+                solid.shape.clone(),
+                link,
+            );
+            if let bodies::Form::Rigid { hull, .. } = &mut body.form {
+                *hull = Some(solid.hull.clone());
+            }
+            out.push((body, Role::Carried));
+        }
+        out
+    }
+
+    /// Check one segment from its start; the first collision (what, other,
+    /// time from the cycle's start, where).
+    fn segment(
+        &mut self,
+        step: &Step,
+        index: usize,
+        segment: &Segment,
+        margin: f64,
+        start: f64,
+        nearest: &mut Vec<Nearest>,
+    ) -> Option<(String, String, f64, [f64; 3])> {
+        let speeds = self.speeds(segment);
+        let tool = self.tool_bodies(step, segment);
+        let movers: Vec<(&Body, Role)> = self
+            .links
+            .iter()
+            .zip(&self.ranks)
+            .map(|(b, &r)| (b, Role::Link(r)))
+            .chain(tool.iter().map(|(b, r)| (b, *r)))
+            .collect();
+        let body_speeds: Vec<f64> = movers.iter().map(|(b, _)| b.speed(&speeds)).collect();
+        let obstacles = self.obstacles();
+        // The pairs of a moving body and an obstacle that are checked.
+        let pairs: Vec<(usize, usize)> = (0..movers.len())
+            .flat_map(|m| (0..obstacles.len()).map(move |o| (m, o)))
+            .filter(|&(m, o)| self.checked(step, movers[m].1, obstacles[o].0))
+            .collect();
+        let robot = &self.model.robot;
+        let mut t = 0.0;
+        for _ in 0..MAX_MEASUREMENTS {
+            let q = self.trajectory.positions(index, t);
+            let frames = Frames::new(robot, &q);
+            let placed: Vec<Placed> = movers.iter().map(|(b, _)| b.placed(&frames)).collect();
+            let mut dt = f64::INFINITY;
+            let mut closest: Option<(f64, String, String)> = None;
+            let mut note = |d: f64, what: &dyn Fn() -> (String, String)| {
+                if closest.as_ref().is_none_or(|c| d < c.0) {
+                    let (a, b) = what();
+                    closest = Some((d, a, b));
+                }
+            };
+            // Moving bodies against what stands.
+            for &(m, o) in &pairs {
+                let (obstacle, standing) = &obstacles[o];
+                let p = &placed[m];
+                let d = distance(p, standing);
+                note(d, &|| {
+                    (movers[m].0.name.clone(), self.obstacle_name(*obstacle))
+                });
+                if d - margin <= TOUCH {
+                    let at = middle(&p.aabb, &standing.aabb);
+                    return Some((
+                        movers[m].0.name.clone(),
+                        self.obstacle_name(*obstacle),
+                        start + t,
+                        at,
+                    ));
+                }
+                if body_speeds[m] > 0.0 {
+                    dt = dt.min((d - margin) / body_speeds[m]);
+                }
+            }
+            // Moving bodies against each other.
+            for a in 0..movers.len() {
+                for b in a + 1..movers.len() {
+                    if !self.self_checked(movers[a].1, movers[b].1) {
+                        continue;
+                    }
+                    let d = distance(&placed[a], &placed[b]);
+                    note(d, &|| (movers[a].0.name.clone(), movers[b].0.name.clone()));
+                    if d - margin <= TOUCH {
+                        let at = middle(&placed[a].aabb, &placed[b].aabb);
+                        return Some((
+                            movers[a].0.name.clone(),
+                            movers[b].0.name.clone(),
+                            start + t,
+                            at,
+                        ));
+                    }
+                    let v = body_speeds[a] + body_speeds[b];
+                    if v > 0.0 {
+                        dt = dt.min((d - margin) / v);
+                    }
+                }
+            }
+            if let Some((d, what, other)) = closest {
+                record(nearest, step.task, d, what, other);
+            }
+            if t >= segment.duration {
+                return None;
+            }
+            t = (t + dt).min(segment.duration);
+        }
+        // Grazing for longer than the measurements allow: not certified clear.
+        Some((
+            "the robot".into(),
+            "what is near it".into(),
+            start + t,
+            [0.0; 3],
+        ))
+    }
+
+    /// What stands during a step: the table and the parts not carried, with
+    /// their poses.
+    fn obstacles(&self) -> Vec<(Obstacle, Placed)> {
+        let placed =
+            |s: &shapes::Solid, pose| Placed::new(pose, s.shape.clone(), Some(s.hull.clone()));
+        let mut out = Vec::new();
+        if let Some(t) = &self.table {
+            out.push((Obstacle::Table, placed(t, Isometry::identity())));
+        }
+        for (p, solid) in self.parts.iter().enumerate() {
+            if let (Some(solid), Some(pose)) = (solid, self.part_pose(p)) {
+                out.push((Obstacle::Part(p), placed(solid, pose)));
+            }
+        }
+        out
+    }
+
+    /// Whether a moving body is checked against an obstacle during a step.
+    fn checked(&self, step: &Step, role: Role, o: Obstacle) -> bool {
+        match (role, o) {
+            // The base stands on the table.
+            (Role::Link(0), Obstacle::Table) => false,
+            (Role::Gripper, Obstacle::Part(p)) => {
+                step.kind == StepKind::Approach || self.task_part(step) != Some(p)
+            }
+            (Role::Carried, o) => !self.touching(step, o),
+            _ => true,
+        }
+    }
+
+    /// Whether the carried part touches `o` where the step starts or ends
+    /// its contact: in its stock pose while grasped and lifted, in its goal
+    /// while inserted.
+    fn touching(&self, step: &Step, o: Obstacle) -> bool {
+        let Some(p) = step.carried else {
+            return false;
+        };
+        let pose = match step.kind {
+            StepKind::Grasp | StepKind::Lift => self.model.parts[p.0].stock,
+            StepKind::Descend | StepKind::Insert => self.scene.shapes[p.0].final_pose,
+            _ => return false,
+        };
+        let (Some(solid), Some((other, at))) = (&self.parts[p.0], self.standing(o)) else {
+            return false;
+        };
+        query::distance(&shapes::pose_iso(&pose), &*solid.shape, &at, &*other.shape)
+            .is_ok_and(|d| d <= TOUCH)
+    }
+
+    fn standing(&self, o: Obstacle) -> Option<(&shapes::Solid, Isometry<f64>)> {
+        match o {
+            Obstacle::Table => self.table.as_ref().map(|t| (t, Isometry::identity())),
+            Obstacle::Part(p) => self.parts[p].as_ref().zip(self.part_pose(p)),
+        }
+    }
+
+    /// Whether two moving bodies are checked against each other.
+    fn self_checked(&self, a: Role, b: Role) -> bool {
+        let neighbours = |a: usize, b: usize| {
+            let (lo, hi) = (a.min(b), a.max(b));
+            (lo + 1..hi).all(|r| self.slides[r])
+        };
+        match (a, b) {
+            (Role::Link(a), Role::Link(b)) => !neighbours(a, b),
+            (Role::Link(l), Role::Gripper) | (Role::Gripper, Role::Link(l)) => {
+                !neighbours(l, self.last_rank + 1)
+            }
+            (Role::Link(_), Role::Carried) | (Role::Carried, Role::Link(_)) => true,
+            _ => false,
+        }
+    }
+
+    /// The fastest each joint goes during a segment.
+    fn speeds(&self, segment: &Segment) -> Vec<f64> {
+        let joints = &self.model.robot.joints;
+        match &segment.motion {
+            Motion::Dwell => vec![0.0; joints.len()],
+            Motion::Joint { profiles } => profiles.iter().map(|p| p.peak_speed()).collect(),
+            // Along a line: the steepest rate of each joint between the
+            // line's nodes (at most 1 mm apart), with half again for what
+            // lies between them, times the line's top speed; never above
+            // the joint's limit, which the validator holds every sample to.
+            Motion::Linear(line) => {
+                let n = line.nodes.len().saturating_sub(1).max(1);
+                let du = line.length() / n as f64;
+                let top = line.profile.peak_speed();
+                (0..joints.len())
+                    .map(|k| {
+                        let rate = line
+                            .nodes
+                            .windows(2)
+                            .map(|w| (w[1][k] - w[0][k]).abs() / du.max(1e-12))
+                            .fold(0.0, f64::max);
+                        (1.5 * rate * top).min(joints[k].vmax)
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+/// The pose of a carried part in the tool frame: the tool's z points down
+/// into the part, its grasp point at the tool point.
+fn held(grasp: &[f64; 3]) -> Isometry<f64> {
+    // The tool frame is Rot(z, yaw)·Rot(x, π) of the part's frame at its
+    // grasp point: the part is Rot(x, π)⁻¹ of the tool, shifted by −grasp.
+    let flip = Isometry::rotation(Vector3::x() * std::f64::consts::PI);
+    flip * Isometry::translation(-grasp[0], -grasp[1], -grasp[2])
+}
+
+/// The distance of two placed bodies, or a lower bound of it where they are
+/// not near: their boxes' distance beyond [`FAR`], their hulls' beyond
+/// [`NEAR`]; else parry's exact one.
+fn distance(a: &Placed, b: &Placed) -> f64 {
+    let gap = (0..3)
+        .map(|k| {
+            (a.aabb.mins[k] - b.aabb.maxs[k])
+                .max(b.aabb.mins[k] - a.aabb.maxs[k])
+                .max(0.0)
+        })
+        .map(|g| g * g)
+        .sum::<f64>()
+        .sqrt();
+    if gap > FAR {
+        return gap;
+    }
+    let exact = |sa: &SharedShape, sb: &SharedShape| {
+        query::distance(&a.pose, &**sa, &b.pose, &**sb).unwrap_or(gap)
+    };
+    if a.hull.is_some() || b.hull.is_some() {
+        let hulls = exact(
+            a.hull.as_ref().unwrap_or(&a.shape),
+            b.hull.as_ref().unwrap_or(&b.shape),
+        );
+        if hulls > NEAR {
+            return hulls;
+        }
+    }
+    exact(&a.shape, &b.shape)
+}
+
+/// The middle of the box two boxes share.
+fn middle(a: &Aabb, b: &Aabb) -> [f64; 3] {
+    [0, 1, 2].map(|k| 0.5 * (a.mins[k].max(b.mins[k]) + a.maxs[k].min(b.maxs[k])))
+}
+
+fn record(nearest: &mut Vec<Nearest>, task: Option<usize>, d: f64, what: String, other: String) {
+    match nearest.last_mut() {
+        Some(n) if n.task == task => {
+            if d < n.distance {
+                *n = Nearest {
+                    task,
+                    distance: d,
+                    what,
+                    other,
+                };
+            }
+        }
+        _ => nearest.push(Nearest {
+            task,
+            distance: d,
+            what,
+            other,
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_held_part_hangs_below_the_tool() {
+        // A part whose grasp point is (10, 20, 30) mm: at the tool point the
+        // grasp point; 30 mm down the tool's z, the part's origin's height.
+        let h = held(&[0.01, 0.02, 0.03]);
+        let g = h * parry3d_f64::math::Point::new(0.01, 0.02, 0.03);
+        assert!(g.coords.norm() < 1e-15);
+        let origin = h * parry3d_f64::math::Point::origin();
+        assert!((origin.z - 0.03).abs() < 1e-15);
+    }
+}
