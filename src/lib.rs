@@ -119,12 +119,20 @@ pub fn format(file: &SourceFile) -> Result<String, Vec<BoxedDiagnostic>> {
 pub fn compile(
     file: &SourceFile,
 ) -> Result<(sema::Model, traj::Trajectory, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    compiled(file).map(|(model, compiled, diagnostics)| (model, compiled.trajectory, diagnostics))
+}
+
+/// [`compile`], with what the collision pass found: the paths planned
+/// around obstacles, the nearest approach per task.
+pub fn compiled(
+    file: &SourceFile,
+) -> Result<(sema::Model, traj::lower::Compiled, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
     let (model, scene, mut diagnostics) =
         checked_program(file, "compiling lowers a `program` to joint motion")?;
     match traj::lower(&model, &scene) {
-        Ok(compiled) => {
-            diagnostics.extend(diagnostics::boxed(compiled.warnings));
-            Ok((model, compiled.trajectory, diagnostics))
+        Ok(mut compiled) => {
+            diagnostics.extend(diagnostics::boxed(std::mem::take(&mut compiled.warnings)));
+            Ok((model, compiled, diagnostics))
         }
         Err(errors) => {
             diagnostics.extend(diagnostics::boxed(errors));

@@ -452,6 +452,9 @@ fn member() -> BoxedStrategy<Member> {
     let gripper_prop = prop_oneof![
         range().prop_map(GripperProp::Opening),
         quantity().prop_map(GripperProp::Actuation),
+        point3().prop_map(GripperProp::Body),
+        point3().prop_map(GripperProp::Fingers),
+        quantity().prop_map(GripperProp::Reach),
     ];
     let kind = prop_oneof![
         (name(), csg()).prop_map(|(name, body)| MemberKind::Table { name, body }),
@@ -468,6 +471,7 @@ fn member() -> BoxedStrategy<Member> {
             1..4
         )
         .prop_map(|values| MemberKind::Home { values }),
+        quantity().prop_map(|value| MemberKind::Clearance { value }),
     ];
     (kind, comments())
         .prop_map(|(kind, comments)| Member {

@@ -23,22 +23,23 @@ pub(super) fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives:
             return ExitCode::from(2);
         }
     };
-    let (file, (model, trajectory)) = match load(path, Format::Human, |f| {
-        crate::compile(f).map(|(m, t, w)| ((m, t), w))
+    let (file, (model, compiled)) = match load(path, Format::Human, |f| {
+        crate::compiled(f).map(|(m, c, w)| ((m, c), w))
     }) {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
+    let trajectory = &compiled.trajectory;
     // The samples are bounded before any is computed, then streamed.
     let count = match trajectory.samples_within_limit(rate, model.program.head) {
         Ok(count) => count,
         Err(e) => return report(&file, &diagnostics::boxed(vec![*e]), Format::Human),
     };
-    if let Err(code) = write_samples(&file, &trajectory, output, rate, json, derivatives) {
+    if let Err(code) = write_samples(&file, trajectory, output, rate, json, derivatives) {
         return code;
     }
-    for (task, seconds) in trajectory.task_times() {
-        say!("{task:>12}  {seconds:8.3} s");
+    for line in report_lines(&model, &compiled) {
+        say!("{line}");
     }
     say!(
         "{:>12}  {:8.3} s  ({count} samples at {rate} Hz)",
@@ -46,6 +47,49 @@ pub(super) fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives:
         trajectory.duration(),
     );
     ExitCode::SUCCESS
+}
+
+/// The compile report: each task's time and the nearest the robot came to
+/// anything in it (and between what), then each path planned around an
+/// obstacle.
+fn report_lines(
+    model: &crate::sema::Model,
+    compiled: &crate::traj::lower::Compiled,
+) -> Vec<String> {
+    let trajectory = &compiled.trajectory;
+    let label = |task: Option<usize>| {
+        task.and_then(|t| model.program.tasks.get(t))
+            .map_or("home".to_string(), |t| t.label.clone())
+    };
+    let mut lines: Vec<String> = trajectory
+        .task_times()
+        .into_iter()
+        .map(|(task, seconds)| {
+            let nearest = compiled.nearest.iter().find(|n| label(n.task) == task);
+            match nearest {
+                Some(n) => format!(
+                    "{task:>12}  {seconds:8.3} s  clear by {} mm ({} to {})",
+                    crate::base::mm(n.distance, 1),
+                    n.what,
+                    n.other
+                ),
+                None => format!("{task:>12}  {seconds:8.3} s"),
+            }
+        })
+        .collect();
+    for d in &compiled.detours {
+        lines.push(format!(
+            "{:>12}  `{}` went around `{}` that `{}` met: {} waypoints, {:.3} s instead of {:.3} s",
+            "planned",
+            trajectory.steps[d.step].label,
+            d.hit.other,
+            d.hit.what,
+            d.waypoints.len(),
+            d.duration,
+            d.default_duration
+        ));
+    }
+    lines
 }
 
 /// Write the samples at `rate` Hz into `output` (standard output when

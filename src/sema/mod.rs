@@ -262,7 +262,7 @@ fn assemble(
             span: prog.span,
             head: prog.name.span.to(prog.cell.span),
         },
-        clearance: 0.0,
+        clearance: cell.clearance,
     })
 }
 

@@ -19,6 +19,8 @@ pub struct Cell<'a> {
     pub gripper: Option<Gripper>,
     /// Stock pose of each part, by part name.
     pub stocks: HashMap<&'a str, Pose>,
+    /// The clearance kept in free motion, m.
+    pub clearance: f64,
 }
 
 /// Convert a pose to SI.
@@ -48,6 +50,7 @@ pub fn check<'a>(
         robot: None,
         gripper: None,
         stocks: HashMap::new(),
+        clearance: 0.0,
     };
     let mut first: HashMap<&'static str, Span> = HashMap::new();
     let mut stock_spans: HashMap<&str, Span> = HashMap::new();
@@ -59,6 +62,7 @@ pub fn check<'a>(
             MemberKind::Gripper { .. } => "gripper",
             MemberKind::Home { .. } => "home",
             MemberKind::Stock { .. } => "stock",
+            MemberKind::Clearance { .. } => "clearance",
         };
         if what != "stock" {
             if let Some(&first) = first.get(what) {
@@ -112,6 +116,20 @@ pub fn check<'a>(
                 }
             }
             MemberKind::Home { values } => home = Some((values, member.span)),
+            MemberKind::Clearance { value } => {
+                let before = errors.len();
+                let c = units.si(value, Kind::LENGTH, errors);
+                if errors.len() == before && !(0.0..=MAX_CLEARANCE).contains(&c) {
+                    errors.push(SemaError::OutOfRange {
+                        what: "the clearance".into(),
+                        bound: if c < 0.0 { "zero or more" } else { "at most 1 m" },
+                        value: printer::quantity(value),
+                        span: value.span,
+                        help: "the distance the robot keeps from everything in free motion, e.g. `clearance 5 mm`".into(),
+                    });
+                }
+                out.clearance = c.clamp(0.0, MAX_CLEARANCE);
+            }
         }
     }
     for (what, help) in [
@@ -269,8 +287,47 @@ fn check_gripper(
     let owner = format!("the gripper `{}`", name.name);
     let mut opening: Option<((f64, f64), Span)> = None;
     let mut actuation: Option<(f64, Span)> = None;
+    let mut body: Option<([f64; 3], Span)> = None;
+    let mut fingers: Option<([f64; 3], Span)> = None;
+    let mut reach: Option<(f64, Span)> = None;
     for prop in props {
+        let (keyword, span, first) = match prop {
+            GripperProp::Body(p) => ("body", p.span, body.map(|b| b.1)),
+            GripperProp::Fingers(p) => ("fingers", p.span, fingers.map(|f| f.1)),
+            GripperProp::Reach(q) => ("reach", q.span, reach.map(|r| r.1)),
+            _ => ("", span, None),
+        };
+        if let Some(first) = first {
+            errors.push(SemaError::RepeatedProperty {
+                owner: owner.clone(),
+                keyword,
+                span,
+                first,
+            });
+            continue;
+        }
         match prop {
+            GripperProp::Body(p) => {
+                body = Some((sizes(units, p, "the gripper's body", errors), p.span))
+            }
+            GripperProp::Fingers(p) => {
+                fingers = Some((sizes(units, p, "a finger", errors), p.span))
+            }
+            GripperProp::Reach(q) => {
+                let before = errors.len();
+                let r = units.si(q, Kind::LENGTH, errors);
+                if errors.len() == before && r < 0.0 {
+                    errors.push(SemaError::OutOfRange {
+                        what: "the fingers' reach".into(),
+                        bound: "zero or more",
+                        value: printer::quantity(q),
+                        span: q.span,
+                        help: "how far the fingertips reach below the grasp point, e.g. `reach 5`"
+                            .into(),
+                    });
+                }
+                reach = Some((r.max(0.0), q.span));
+            }
             GripperProp::Opening(r) => {
                 if let Some((_, first)) = opening {
                     errors.push(SemaError::RepeatedProperty {
@@ -333,14 +390,62 @@ fn check_gripper(
             help: "give the jaw travel, e.g. `gripper Grip opening 0..80 mm`".into(),
         });
     }
+    let mut shape = GripperShape::default_for(opening.map_or(0.0, |(r, _)| r.1));
+    if let Some((f, _)) = fingers {
+        shape.finger = f;
+        shape.body[0] = opening.map_or(0.0, |(r, _)| r.1) + 2.0 * f[0];
+    }
+    if let Some((b, _)) = body {
+        shape.body = b;
+    }
+    if let Some((r, s)) = reach {
+        if r > shape.finger[2] {
+            errors.push(SemaError::OutOfRange {
+                what: "the fingers' reach".into(),
+                bound: "at most the fingers' length",
+                value: crate::base::mm(r, 3) + " mm",
+                span: s,
+                help: format!(
+                    "the fingertips reach below the grasp point at most their length, {} mm; lengthen the `fingers` or shorten the `reach`",
+                    crate::base::mm(shape.finger[2], 3)
+                ),
+            });
+        }
+        shape.reach = r.min(shape.finger[2]);
+    }
     Gripper {
         name: name.name.clone(),
         opening: opening.map_or((0.0, 0.0), |(r, _)| r),
         actuation: actuation.map_or(0.0, |(t, _)| t),
-        shape: GripperShape::default_for(opening.map_or(0.0, |(r, _)| r.1)),
+        shape,
         span,
     }
 }
+
+/// The three sizes of a box (`body`, `fingers`), each a positive length.
+fn sizes(units: &Units, p: &ast::Point3, what: &str, errors: &mut Vec<SemaError>) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    for (k, q) in p.coords.iter().enumerate() {
+        let before = errors.len();
+        let v = units.si(q, Kind::LENGTH, errors);
+        if errors.len() == before && !(v > 0.0 && v <= MAX_GRIPPER_SIZE) {
+            errors.push(SemaError::OutOfRange {
+                what: format!("a size of {what}"),
+                bound: if v <= 0.0 { "more than zero" } else { "at most 1 m" },
+                value: printer::quantity(q),
+                span: q.span,
+                help: "give its sizes as lengths, e.g. `body (140, 40, 40)` or `fingers (5, 20, 30)` in millimetres".into(),
+            });
+        }
+        out[k] = v.clamp(1e-6, MAX_GRIPPER_SIZE);
+    }
+    out
+}
+
+/// The largest clearance a cell may ask for, m.
+const MAX_CLEARANCE: f64 = 1.0;
+/// The largest size of a gripper's body or finger, m.
+const MAX_GRIPPER_SIZE: f64 = 1.0;
 
 /// The thesis robot: `d1`, then θ1 revolute z, a2 prismatic x, d3 prismatic −z,
 /// and optionally a wrist roll revolute z.

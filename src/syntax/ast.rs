@@ -190,12 +190,22 @@ pub enum MemberKind {
     Home {
         values: Vec<JointValue>,
     },
+    /// `clearance 5 mm`.
+    Clearance {
+        value: Quantity,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum GripperProp {
     Opening(Range),
     Actuation(Quantity),
+    /// `body (w, d, h)`.
+    Body(Point3),
+    /// `fingers (t, w, l)`.
+    Fingers(Point3),
+    /// `reach r`.
+    Reach(Quantity),
 }
 
 /// `j v` in a `home` list.

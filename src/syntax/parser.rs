@@ -230,11 +230,23 @@ impl Builder<'_> {
                         Rule::actuation_prop => Ok(GripperProp::Actuation(
                             self.quantity(kids(p).expect(Rule::quantity)?)?,
                         )),
+                        Rule::body_prop => Ok(GripperProp::Body(
+                            self.point3(kids(p).expect(Rule::point3)?)?,
+                        )),
+                        Rule::fingers_prop => Ok(GripperProp::Fingers(
+                            self.point3(kids(p).expect(Rule::point3)?)?,
+                        )),
+                        Rule::reach_prop => Ok(GripperProp::Reach(
+                            self.quantity(kids(p).expect(Rule::quantity)?)?,
+                        )),
                         _ => Err(unexpected(&p, "a gripper")),
                     })
                     .collect::<Result<_>>()?;
                 MemberKind::Gripper { name, props }
             }
+            Rule::clearance_decl => MemberKind::Clearance {
+                value: self.quantity(k.expect(Rule::quantity)?)?,
+            },
             Rule::stock_decl => MemberKind::Stock {
                 part: self.ident(k.expect(Rule::ident)?),
                 pose: self.pose(k.expect(Rule::pose)?)?,

@@ -187,10 +187,16 @@ impl Printer {
                     match prop {
                         GripperProp::Opening(r) => write!(text, " opening {}", range(r)),
                         GripperProp::Actuation(q) => write!(text, " actuation {}", quantity(q)),
+                        GripperProp::Body(p) => write!(text, " body {}", point3(p)),
+                        GripperProp::Fingers(p) => write!(text, " fingers {}", point3(p)),
+                        GripperProp::Reach(q) => write!(text, " reach {}", quantity(q)),
                     }
                     .ok();
                 }
                 self.statement(&m.comments, &text);
+            }
+            MemberKind::Clearance { value } => {
+                self.statement(&m.comments, &format!("clearance {}", quantity(value)))
             }
             MemberKind::Stock { part, pose: at } => {
                 self.statement(&m.comments, &format!("stock {} at {}", part.name, pose(at)))

@@ -15,9 +15,10 @@
 use super::collide::{self, Collision};
 use super::error::KinError;
 use super::profile::{Limits, Profile, min_time};
+use super::rrt::NoPath;
 use super::solve::{self, Solution};
 use super::steps::{self, PathKind, Step};
-use super::{Line, Motion, Segment, Trajectory, joint_limits, joint_motion};
+use super::{Leg, Line, Motion, Segment, Trajectory, joint_limits, joint_motion};
 use crate::base::{self, JointKind};
 use crate::geom::Scene;
 use crate::sema::model::{Model, Robot};
@@ -26,6 +27,24 @@ use crate::sema::model::{Model, Robot};
 pub struct Compiled {
     pub trajectory: Trajectory,
     pub warnings: Vec<KinError>,
+    /// The steps whose default path collided, and the paths planned around.
+    pub detours: Vec<Detour>,
+    /// The nearest the robot and what it carries came to anything, per task.
+    pub nearest: Vec<collide::Nearest>,
+}
+
+/// A joint move planned around an obstacle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Detour {
+    /// The step (its index in the trajectory's steps), and what its default
+    /// path met.
+    pub step: usize,
+    pub hit: Collision,
+    /// The planned path's waypoints, both ends included.
+    pub waypoints: Vec<Vec<f64>>,
+    /// The time the step takes now, and took on its default path, s.
+    pub duration: f64,
+    pub default_duration: f64,
 }
 
 /// The longest cycle compiled, seconds (24 h).
@@ -36,7 +55,7 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     let planned = steps::plan(model, scene);
     let solved = solve::solve(&model.robot, &planned.steps);
     let segments = time(&model.robot, &planned.steps, &solved.solutions);
-    let trajectory = Trajectory {
+    let mut trajectory = Trajectory {
         robot: model.robot.clone(),
         steps: planned.steps,
         segments,
@@ -54,16 +73,85 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     if let Some((at, e)) = cycle_bound(&trajectory, solved_steps) {
         failures.push(((at, 0), e));
     }
-    let checked = collide::check(model, scene, &trajectory, model.clearance);
-    if let Some(hit) = checked.collision {
-        failures.push(((hit.step, 1), collision_error(&trajectory, hit)));
+    let (report, detours) = clear(model, scene, &mut trajectory);
+    if let Some(e) = report.failure {
+        failures.push(((e.0, 1), e.1));
     }
     match failures.into_iter().min_by_key(|(at, _)| *at) {
         Some((_, e)) => Err(vec![e]),
         None => Ok(Compiled {
             trajectory,
             warnings: solved.warnings,
+            detours,
+            nearest: report.nearest,
         }),
+    }
+}
+
+/// What the collision pass leaves: the first collision no path was found
+/// around (its step and diagnostic), and the nearest approach per task.
+struct Cleared {
+    failure: Option<(usize, KinError)>,
+    nearest: Vec<collide::Nearest>,
+}
+
+/// Check the trajectory for collisions; where a joint move collides, plan a
+/// path around and check again, until the trajectory is clear or a
+/// collision has no way around (a straight line, or none found within the
+/// planner's budget).
+fn clear(model: &Model, scene: &Scene, trajectory: &mut Trajectory) -> (Cleared, Vec<Detour>) {
+    let mut detours: Vec<Detour> = Vec::new();
+    loop {
+        let report = collide::check(model, scene, trajectory, model.clearance);
+        let Some(hit) = report.collision else {
+            let cleared = Cleared {
+                failure: None,
+                nearest: report.nearest,
+            };
+            return (cleared, detours);
+        };
+        let step = &trajectory.steps[hit.step];
+        let index = trajectory.segments.iter().position(|s| s.step == hit.step);
+        let plannable = matches!(step.path, PathKind::Joint | PathKind::Home)
+            && !detours.iter().any(|d| d.step == hit.step);
+        let outcome = match index {
+            Some(i) if plannable => {
+                Some(collide::detour(model, scene, trajectory, i, model.clearance).map(|w| (i, w)))
+            }
+            _ => None,
+        };
+        match outcome {
+            Some(Ok((i, waypoints))) => {
+                let limits = joint_limits(&model.robot, 1.0);
+                let legs: Vec<Leg> = waypoints
+                    .windows(2)
+                    .map(|w| Leg::new(&w[0], &w[1], &limits))
+                    .collect();
+                let segment = &mut trajectory.segments[i];
+                let default_duration = segment.duration;
+                segment.duration = legs.iter().map(|l| l.profile.duration()).sum();
+                segment.motion = Motion::Planned(legs);
+                detours.push(Detour {
+                    step: hit.step,
+                    duration: segment.duration,
+                    default_duration,
+                    hit,
+                    waypoints,
+                });
+            }
+            found => {
+                let why = match found {
+                    Some(Err(no)) => Some(no),
+                    _ => None,
+                };
+                let at = hit.step;
+                let cleared = Cleared {
+                    failure: Some((at, collision_error(trajectory, hit, why))),
+                    nearest: report.nearest,
+                };
+                return (cleared, detours);
+            }
+        }
     }
 }
 
@@ -193,9 +281,19 @@ pub fn cycle_bound(trajectory: &Trajectory, solved: usize) -> Option<(usize, Kin
     None
 }
 
-/// The diagnostic of a collision.
-fn collision_error(trajectory: &Trajectory, hit: Collision) -> KinError {
+/// The diagnostic of a collision; `no_path` says why no path was found
+/// around it, where one was looked for.
+fn collision_error(trajectory: &Trajectory, hit: Collision, no_path: Option<NoPath>) -> KinError {
     let step = &trajectory.steps[hit.step];
+    let help = match no_path {
+        Some(NoPath::Budget { iterations, checks }) => format!(
+            "no path around it was found in {iterations} tries ({checks} checks); add a `via` point around it, or change the order"
+        ),
+        Some(NoPath::StartBlocked) => "where the move starts the robot already touches it (or comes within the cell's clearance); move what it touches, or change the order".into(),
+        Some(NoPath::GoalBlocked) => "where the move ends the robot would touch it (or come within the cell's clearance); move the goal, or change the order".into(),
+        _ if matches!(step.path, PathKind::Linear { .. }) => "a straight line cannot go around it; give the parts room, move the stock or the goal, or change the order".into(),
+        _ => "the path crosses a solid already there; add a `via` point around it, or change the order".into(),
+    };
     KinError::Collision {
         what: hit.what.clone(),
         other: hit.other.clone(),
@@ -206,7 +304,7 @@ fn collision_error(trajectory: &Trajectory, hit: Collision) -> KinError {
             crate::base::rounded(hit.time, 3),
             hit.at.map(mm).join(", ")
         ),
-        help: "the path crosses a solid already there; add a `via` point around it, or change the order".into(),
+        help,
         hit,
     }
 }

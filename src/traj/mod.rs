@@ -4,7 +4,7 @@
 
 pub mod collide;
 pub(crate) mod error;
-pub(crate) mod lower;
+pub mod lower;
 pub mod profile;
 pub mod rrt;
 pub mod solve;
@@ -30,6 +30,81 @@ pub enum Motion {
     Linear(Box<Line>),
     /// Standing still (the gripper closing or opening).
     Dwell,
+    /// A path planned around an obstacle: straight legs in joint space,
+    /// each from rest to rest.
+    Planned(Vec<Leg>),
+}
+
+/// A straight leg of a planned path: the joints move from `from` to `to` in
+/// proportion, `profile` the fraction covered (0 to 1), time-optimal under
+/// every joint's limits.
+#[derive(Clone, Debug)]
+pub struct Leg {
+    pub from: Vec<f64>,
+    pub to: Vec<f64>,
+    pub profile: Profile,
+}
+
+impl Leg {
+    /// The leg from `from` to `to`, as fast as the joints' `limits` allow.
+    pub fn new(from: &[f64], to: &[f64], limits: &[Limits]) -> Leg {
+        let mut l = Limits {
+            v: f64::INFINITY,
+            a: f64::INFINITY,
+            j: None,
+        };
+        for ((a, b), lim) in from.iter().zip(to).zip(limits) {
+            let d = (b - a).abs();
+            if d > 0.0 {
+                l.v = l.v.min(lim.v / d);
+                l.a = l.a.min(lim.a / d);
+                if let Some(j) = lim.j {
+                    l.j = Some(l.j.map_or(j / d, |k: f64| k.min(j / d)));
+                }
+            }
+        }
+        if !l.v.is_finite() {
+            l = Limits {
+                v: 1.0,
+                a: 1.0,
+                j: None,
+            };
+        }
+        let duration = profile::min_time(1.0, &l);
+        Leg {
+            from: from.to_vec(),
+            to: to.to_vec(),
+            profile: Profile::new(1.0, duration, &l),
+        }
+    }
+
+    /// Joint values, velocities and accelerations at local time `t`.
+    fn state(&self, t: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let (s, v, a) = self.profile.at(t);
+        let d = self.from.iter().zip(&self.to).map(|(a, b)| b - a);
+        (
+            self.from
+                .iter()
+                .zip(d.clone())
+                .map(|(q, d)| q + s * d)
+                .collect(),
+            d.clone().map(|d| v * d).collect(),
+            d.map(|d| a * d).collect(),
+        )
+    }
+}
+
+/// The leg of a planned path at local time `t`, and the time into it.
+fn leg_at(legs: &[Leg], t: f64) -> Option<(&Leg, f64)> {
+    let mut start = 0.0;
+    for (i, leg) in legs.iter().enumerate() {
+        let end = start + leg.profile.duration();
+        if t < end || i + 1 == legs.len() {
+            return Some((leg, t - start));
+        }
+        start = end;
+    }
+    None
 }
 
 /// A straight line of the tool, timed by a profile of the distance
@@ -123,6 +198,10 @@ impl Trajectory {
         let n = s.from.len();
         match &s.motion {
             Motion::Dwell => (s.from.clone(), vec![0.0; n], vec![0.0; n]),
+            Motion::Planned(legs) => leg_at(legs, t).map_or_else(
+                || (s.from.clone(), vec![0.0; n], vec![0.0; n]),
+                |(leg, t)| leg.state(t),
+            ),
             Motion::Joint { profiles } => {
                 let mut q = Vec::with_capacity(n);
                 let mut qd = Vec::with_capacity(n);
@@ -163,6 +242,9 @@ impl Trajectory {
         let s = &self.segments[i];
         match &s.motion {
             Motion::Dwell => s.from.clone(),
+            Motion::Planned(legs) => {
+                leg_at(legs, t).map_or_else(|| s.from.clone(), |(l, t)| l.state(t).0)
+            }
             Motion::Joint { profiles } => profiles
                 .iter()
                 .zip(&s.from)

@@ -24,7 +24,7 @@ use crate::syntax::Span;
 use crate::syntax::ast::Dim;
 
 /// How far above the highest solid present the carried part (or the empty
-/// gripper) travels, m.
+/// gripper) travels, m, over the cell's `clearance`.
 pub const CLEARANCE: f64 = 0.02;
 /// How far from the goal a side insertion starts, m.
 pub const SIDE_APPROACH: f64 = 0.05;
@@ -220,7 +220,7 @@ impl Builder<'_> {
         let hang = self
             .carried
             .map_or(0.0, |(p, _)| self.scene.shapes[p].grasp.hang);
-        top + hang + CLEARANCE
+        top + hang + CLEARANCE + self.model.clearance
     }
 
     fn push(&mut self, kind: StepKind, target: ToolPose, path: PathKind, label: String) {

@@ -19,6 +19,7 @@
 pub mod bodies;
 pub mod shapes;
 
+use super::rrt;
 use super::steps::{GripperEvent, Step, StepKind};
 use super::{Motion, Segment, Trajectory};
 use crate::geom::Scene;
@@ -75,6 +76,48 @@ pub struct Report {
     pub nearest: Vec<Nearest>,
 }
 
+/// A collision found by a sweep: what, the other, when (from the cycle's
+/// start), near where.
+type Hit = (String, String, f64, [f64; 3]);
+
+/// A motion the pass sweeps: joint values over `[0, duration]`, and a bound
+/// of each joint's speed.
+enum Sweep<'a> {
+    /// A segment of the trajectory (its index).
+    Segment(usize, &'a Segment),
+    /// A straight joint-space move from one set of joint values to another,
+    /// over a time of 1 (the planner's legs).
+    Straight(&'a [f64], &'a [f64]),
+    /// Joint values held.
+    Still(&'a [f64]),
+}
+
+impl Sweep<'_> {
+    fn duration(&self) -> f64 {
+        match self {
+            Sweep::Segment(_, s) => s.duration,
+            Sweep::Straight(..) => 1.0,
+            Sweep::Still(_) => 0.0,
+        }
+    }
+
+    fn at(&self, checker: &Checker, t: f64) -> Vec<f64> {
+        match self {
+            Sweep::Segment(i, _) => checker.trajectory.positions(*i, t),
+            Sweep::Straight(a, b) => a.iter().zip(*b).map(|(a, b)| a + t * (b - a)).collect(),
+            Sweep::Still(q) => q.to_vec(),
+        }
+    }
+
+    fn speeds(&self, checker: &Checker) -> Vec<f64> {
+        match self {
+            Sweep::Segment(_, s) => checker.speeds(s),
+            Sweep::Straight(a, b) => a.iter().zip(*b).map(|(a, b)| (b - a).abs()).collect(),
+            Sweep::Still(q) => vec![0.0; q.len()],
+        }
+    }
+}
+
 /// Check the trajectory in time order, up to its first collision;
 /// `clearance` is the distance kept in free motion (approach, via,
 /// transfer, rotate, home).
@@ -86,7 +129,15 @@ pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f
     for (index, step) in trajectory.steps.iter().enumerate() {
         while let Some((i, segment)) = segments.next_if(|(_, s)| s.step == index) {
             let margin = if free_motion(step) { clearance } else { 0.0 };
-            let hit = c.segment(step, i, segment, margin, start, &mut report.nearest);
+            let motion = Sweep::Segment(i, segment);
+            let hit = c.sweep(
+                step,
+                segment.closed,
+                &motion,
+                margin,
+                start,
+                Some(&mut report.nearest),
+            );
             start += segment.duration;
             if let Some((what, other, time, at)) = hit {
                 report.collision = Some(Collision {
@@ -101,13 +152,86 @@ pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f
                 return report;
             }
         }
-        match step.gripper {
-            Some(GripperEvent::Close(part)) => c.state[part.0] = State::Carried,
-            Some(GripperEvent::Open(part)) => c.state[part.0] = State::Placed,
-            None => {}
-        }
+        c.apply(step);
     }
     report
+}
+
+/// The planner's budget for one step.
+pub const BUDGET: rrt::Budget = rrt::Budget {
+    iterations: 2_000,
+    step: 0.25,
+    shortcuts: 60,
+    checks: 3_000,
+};
+
+/// A path around what the joint move of segment `index` meets, from its
+/// start to its end: the waypoints (both ends included), or why none was
+/// found within [`BUDGET`]. Deterministic: the seed is the segment's index.
+pub fn detour(
+    model: &Model,
+    scene: &Scene,
+    trajectory: &Trajectory,
+    index: usize,
+    clearance: f64,
+) -> Result<Vec<Vec<f64>>, rrt::NoPath> {
+    let mut c = Checker::new(model, scene, trajectory);
+    let segment = &trajectory.segments[index];
+    for step in &trajectory.steps[..segment.step] {
+        c.apply(step);
+    }
+    let step = &trajectory.steps[segment.step];
+    let margin = if free_motion(step) { clearance } else { 0.0 };
+    let mut space = Space {
+        checker: &c,
+        step,
+        closed: segment.closed,
+        margin,
+    };
+    rrt::plan(
+        &mut space,
+        &segment.from,
+        &segment.to,
+        &BUDGET,
+        index as u64,
+    )
+    .map(|p| p.waypoints)
+}
+
+/// The robot's joint space as the planner sees it during one step.
+struct Space<'a, 'b> {
+    checker: &'b Checker<'a>,
+    step: &'b Step,
+    closed: bool,
+    margin: f64,
+}
+
+impl rrt::Space for Space<'_, '_> {
+    fn dims(&self) -> usize {
+        self.checker.model.robot.joints.len()
+    }
+
+    fn range(&self, j: usize) -> (f64, f64) {
+        self.checker.model.robot.joints[j].range
+    }
+
+    fn weight(&self, j: usize) -> f64 {
+        1.0 / self.checker.model.robot.joints[j].vmax
+    }
+
+    fn free(&mut self, q: &[f64]) -> bool {
+        let motion = Sweep::Still(q);
+        (self.checker)
+            .sweep(self.step, self.closed, &motion, self.margin, 0.0, None)
+            .is_none()
+    }
+
+    fn free_motion(&mut self, a: &[f64], b: &[f64]) -> bool {
+        let motion = Sweep::Straight(a, b);
+        (self.checker)
+            .sweep(self.step, self.closed, &motion, self.margin, 0.0, None)
+            .is_none()
+    }
 }
 
 /// Whether a step moves through free space (the margin applies), rather
@@ -195,6 +319,15 @@ impl<'a> Checker<'a> {
         }
     }
 
+    /// The parts where a step leaves them.
+    fn apply(&mut self, step: &Step) {
+        match step.gripper {
+            Some(GripperEvent::Close(part)) => self.state[part.0] = State::Carried,
+            Some(GripperEvent::Open(part)) => self.state[part.0] = State::Placed,
+            None => {}
+        }
+    }
+
     /// The pose of part `p` where it is (not while carried).
     fn part_pose(&self, p: usize) -> Option<Isometry<f64>> {
         match self.state[p] {
@@ -219,8 +352,8 @@ impl<'a> Checker<'a> {
             .map(|t| t.part.0)
     }
 
-    /// The gripper and the carried part at a segment.
-    fn tool_bodies(&self, step: &Step, segment: &Segment) -> Vec<(Body, Role)> {
+    /// The gripper (its jaws `closed` or open) and the carried part in a step.
+    fn tool_bodies(&self, step: &Step, closed: bool) -> Vec<(Body, Role)> {
         let robot = &self.model.robot;
         let shape = &self.model.gripper.shape;
         let part = self.task_part(step);
@@ -236,11 +369,7 @@ impl<'a> Checker<'a> {
                 let along_x = b.is_none_or(|b| b.max[0] - b.min[0] <= b.max[1] - b.min[1]);
                 let open = (g.width + 2.0 * OPEN_GAP).min(self.model.gripper.opening.1);
                 Jaws {
-                    gap: if segment.closed {
-                        g.width
-                    } else {
-                        open.max(g.width)
-                    },
+                    gap: if closed { g.width } else { open.max(g.width) },
                     along_x,
                     reach: shape.reach.min(g.hang / 2.0),
                 }
@@ -271,19 +400,20 @@ impl<'a> Checker<'a> {
         out
     }
 
-    /// Check one segment from its start; the first collision (what, other,
-    /// time from the cycle's start, where).
-    fn segment(
-        &mut self,
+    /// Sweep a motion of a step from its start; the first collision (what,
+    /// other, time from the cycle's start, where). The nearest approach is
+    /// kept in `nearest`, where given.
+    fn sweep(
+        &self,
         step: &Step,
-        index: usize,
-        segment: &Segment,
+        closed: bool,
+        motion: &Sweep,
         margin: f64,
         start: f64,
-        nearest: &mut Vec<Nearest>,
-    ) -> Option<(String, String, f64, [f64; 3])> {
-        let speeds = self.speeds(segment);
-        let tool = self.tool_bodies(step, segment);
+        mut nearest: Option<&mut Vec<Nearest>>,
+    ) -> Option<Hit> {
+        let speeds = motion.speeds(self);
+        let tool = self.tool_bodies(step, closed);
         let movers: Vec<(&Body, Role)> = self
             .links
             .iter()
@@ -299,9 +429,10 @@ impl<'a> Checker<'a> {
             .filter(|&(m, o)| self.checked(step, movers[m].1, obstacles[o].0))
             .collect();
         let robot = &self.model.robot;
+        let duration = motion.duration();
         let mut t = 0.0;
         for _ in 0..MAX_MEASUREMENTS {
-            let q = self.trajectory.positions(index, t);
+            let q = motion.at(self, t);
             let frames = Frames::new(robot, &q);
             let placed: Vec<Placed> = movers.iter().map(|(b, _)| b.placed(&frames)).collect();
             let mut dt = f64::INFINITY;
@@ -356,13 +487,13 @@ impl<'a> Checker<'a> {
                     }
                 }
             }
-            if let Some((d, what, other)) = closest {
+            if let (Some((d, what, other)), Some(nearest)) = (closest, nearest.as_deref_mut()) {
                 record(nearest, step.task, d, what, other);
             }
-            if t >= segment.duration {
+            if t >= duration {
                 return None;
             }
-            t = (t + dt).min(segment.duration);
+            t = (t + dt).min(duration);
         }
         // Grazing for longer than the measurements allow: not certified clear.
         Some((
@@ -450,6 +581,13 @@ impl<'a> Checker<'a> {
         let joints = &self.model.robot.joints;
         match &segment.motion {
             Motion::Dwell => vec![0.0; joints.len()],
+            Motion::Planned(legs) => (0..joints.len())
+                .map(|k| {
+                    legs.iter()
+                        .map(|l| l.profile.peak_speed() * (l.to[k] - l.from[k]).abs())
+                        .fold(0.0, f64::max)
+                })
+                .collect(),
             Motion::Joint { profiles } => profiles.iter().map(|p| p.peak_speed()).collect(),
             // Along a line: the steepest rate of each joint between the
             // line's nodes (at most 1 mm apart), with half again for what
