@@ -67,7 +67,7 @@ pub fn check(file: &SourceFile) -> Checked {
 
 /// The checked model and scene of a file that must have a program; `purpose`
 /// says what the program is needed for, in the diagnostic when it is missing.
-pub(crate) fn checked_program(
+pub fn checked_program(
     file: &SourceFile,
     purpose: &str,
 ) -> Result<(sema::Model, geom::Scene, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {

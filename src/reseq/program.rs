@@ -25,9 +25,11 @@ pub struct Failure {
 }
 
 /// The taught program with its tasks in `order` (taught indices), checked and
-/// compiled; `number` is its sequence number, for the header. A taught `move`
-/// whose path collides in this order is dropped (the collision names its task
-/// and operation) and the program compiled again.
+/// compiled; `number` is its sequence number, for the header. A taught
+/// `move` that collides in this order is compiled as a path planned around
+/// the obstacle, and the header says so; where no path is found, the move is
+/// dropped (the collision names its task and operation) and the program
+/// compiled again.
 pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result<Program, Failure> {
     let mut file = reordered(ast, order);
     let mut dropped = Vec::new();
@@ -43,7 +45,20 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
         match crate::traj::lower(&model, &scene) {
             Ok(compiled) => {
                 let cycle = compiled.trajectory.duration();
-                let header = header(plan, order, number, cycle, &dropped);
+                let planned: Vec<String> = compiled
+                    .detours
+                    .iter()
+                    .map(|d| {
+                        format!(
+                            "`{}` would meet `{}` (`{}`); compiled as a path around it, {} waypoints",
+                            compiled.trajectory.steps[d.step].label,
+                            d.hit.other,
+                            d.hit.what,
+                            d.waypoints.len()
+                        )
+                    })
+                    .collect();
+                let header = header(plan, order, number, cycle, &dropped, &planned);
                 let mut with_header = file.clone();
                 prepend_comments(&mut with_header, header);
                 return Ok(Program {
@@ -93,6 +108,7 @@ fn header(
     number: &str,
     cycle: f64,
     dropped: &[String],
+    planned: &[String],
 ) -> Vec<String> {
     let mut lines = vec![
         format!("// SeqNo : {number} {}", plan.sequence_text(order)),
@@ -101,6 +117,9 @@ fn header(
     ];
     for d in dropped {
         lines.push(format!("// Dropped, it would collide in this order: {d}"));
+    }
+    for p in planned {
+        lines.push(format!("// Planned around, in this order: {p}"));
     }
     lines
 }

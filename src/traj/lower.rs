@@ -78,7 +78,8 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
         failures.push(((e.0, 1), e.1));
     }
     match failures.into_iter().min_by_key(|(at, _)| *at) {
-        Some((_, e)) => Err(vec![e]),
+        // The warnings met on the way are worth knowing too.
+        Some((_, e)) => Err(solved.warnings.into_iter().chain([e]).collect()),
         None => Ok(Compiled {
             trajectory,
             warnings: solved.warnings,
@@ -140,9 +141,9 @@ fn clear(model: &Model, scene: &Scene, trajectory: &mut Trajectory) -> (Cleared,
                 });
             }
             found => {
-                let why = match found {
-                    Some(Err(no)) => Some(no),
-                    _ => None,
+                let (why, hit) = match found {
+                    Some(Err((no, end))) => (Some(no), end.unwrap_or(hit)),
+                    _ => (None, hit),
                 };
                 let at = hit.step;
                 let cleared = Cleared {

@@ -89,9 +89,20 @@ impl Frames {
             .map(|f| base * f)
             .collect();
         let flange = joints.pop().unwrap_or(base);
+        // The gripper hangs along the tool's z, down into the part. A tool
+        // frame whose z looks up (a chain without a `tool`, its flange
+        // looking up, that the solver holds to position and yaw) is turned
+        // half a turn about its x, as the targets are.
+        let mut tool = flange * robot.tool;
+        if (tool.rotation * Vector3::z()).z > 0.0 {
+            tool *= Frame::from_parts(
+                nalgebra::Translation3::identity(),
+                nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI),
+            );
+        }
         Frames {
             base,
-            tool: flange * robot.tool,
+            tool,
             joints,
             flange,
         }
@@ -420,42 +431,30 @@ fn urdf_shape(m: &LinkMesh) -> Result<SharedShape, String> {
 /// on it, or open a little wider (at most to `opening`); the fingertips
 /// `reach` below the grasp point.
 pub fn gripper(robot: &Robot, name: &str, g: &GripperShape, jaws: Jaws, link: usize) -> Vec<Body> {
+    gripper_boxes(g, jaws)
+        .into_iter()
+        .map(|(part, size, centre)| {
+            let (shape, local) = cuboid(size.map(|s| s / 2.0), centre);
+            rigid(robot, &format!("{name}/{part}"), Mount::Tool, local, shape, link)
+        })
+        .collect()
+}
+
+/// The gripper's three boxes in the tool frame: name, size and centre (the
+/// body, then the fingers).
+pub fn gripper_boxes(g: &GripperShape, jaws: Jaws) -> [(&'static str, [f64; 3], [f64; 3]); 3] {
     let [t, w, l] = g.finger;
     let [bw, bd, bh] = g.body;
-    let reach = jaws.reach;
-    let gap = jaws.gap;
     // Tool z points down, into the part: the fingers span z ∈ [reach − l, reach].
-    let finger_z = reach - l / 2.0;
-    let body_z = reach - l - bh / 2.0;
+    let finger_z = jaws.reach - l / 2.0;
+    let body_z = jaws.reach - l - bh / 2.0;
     let swap = |v: [f64; 3]| if jaws.along_x { v } else { [v[1], v[0], v[2]] };
-    let mut out = Vec::with_capacity(3);
-    let (shape, local) = cuboid(swap([bw / 2.0, bd / 2.0, bh / 2.0]), [0.0, 0.0, body_z]);
-    out.push(rigid(
-        robot,
-        &format!("{name}/body"),
-        Mount::Tool,
-        local,
-        shape,
-        link,
-    ));
-    for (k, side) in [(1, -1.0), (2, 1.0)] {
-        let x = side * (gap / 2.0 + t / 2.0);
-        let centre = if jaws.along_x {
-            [x, 0.0, finger_z]
-        } else {
-            [0.0, x, finger_z]
-        };
-        let (shape, local) = cuboid(swap([t / 2.0, w / 2.0, l / 2.0]), centre);
-        out.push(rigid(
-            robot,
-            &format!("{name}/finger {k}"),
-            Mount::Tool,
-            local,
-            shape,
-            link,
-        ));
-    }
-    out
+    let x = jaws.gap / 2.0 + t / 2.0;
+    [
+        ("body", swap([bw, bd, bh]), [0.0, 0.0, body_z]),
+        ("finger 1", swap([t, w, l]), swap([-x, 0.0, finger_z])),
+        ("finger 2", swap([t, w, l]), swap([x, 0.0, finger_z])),
+    ]
 }
 
 /// How the jaws stand: the gap between the fingers, the side they close

@@ -31,8 +31,8 @@ use parry3d_f64::math::Isometry;
 use parry3d_f64::query;
 use parry3d_f64::shape::SharedShape;
 
-/// Two bodies closer than this (0.1 mm) touch.
-pub const TOUCH: f64 = 1e-4;
+/// Two bodies closer than this (1 µm) touch.
+pub const TOUCH: f64 = 1e-6;
 /// Beyond this (50 mm) the distance of two boxes stands for their bodies'.
 const FAR: f64 = 0.05;
 /// Beyond this (10 mm) the distance of two hulls stands for their bodies'.
@@ -157,6 +157,52 @@ pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f
     report
 }
 
+/// A second look, by samples alone: every `1 / rate` s of the trajectory,
+/// the robot held still there; the first sample where anything touches (no
+/// clearance), if any. The continuous [`check`] finds all these and more:
+/// this is what tests hold it against.
+pub fn first_touch_sampled(
+    model: &Model,
+    scene: &Scene,
+    trajectory: &Trajectory,
+    rate: f64,
+) -> Option<Collision> {
+    let mut c = Checker::new(model, scene, trajectory);
+    let mut segments = trajectory.segments.iter().enumerate().peekable();
+    let mut start = 0.0;
+    let step_time = 1.0 / rate;
+    for (index, step) in trajectory.steps.iter().enumerate() {
+        while let Some((i, segment)) = segments.next_if(|(_, s)| s.step == index) {
+            let mut k = (start / step_time).ceil() as u64;
+            loop {
+                let t = k as f64 * step_time - start;
+                if t > segment.duration {
+                    break;
+                }
+                let q = trajectory.positions(i, t.max(0.0));
+                let still = Sweep::Still(&q);
+                if let Some((what, other, _, at)) =
+                    c.sweep(step, segment.closed, &still, 0.0, start + t, None)
+                {
+                    return Some(Collision {
+                        step: index,
+                        task: step.task.unwrap_or(0),
+                        op: step.op.unwrap_or(0),
+                        what,
+                        other,
+                        time: start + t,
+                        at,
+                    });
+                }
+                k += 1;
+            }
+            start += segment.duration;
+        }
+        c.apply(step);
+    }
+    None
+}
+
 /// The planner's budget for one step.
 pub const BUDGET: rrt::Budget = rrt::Budget {
     iterations: 2_000,
@@ -174,7 +220,7 @@ pub fn detour(
     trajectory: &Trajectory,
     index: usize,
     clearance: f64,
-) -> Result<Vec<Vec<f64>>, rrt::NoPath> {
+) -> Result<Vec<Vec<f64>>, (rrt::NoPath, Option<Collision>)> {
     let mut c = Checker::new(model, scene, trajectory);
     let segment = &trajectory.segments[index];
     for step in &trajectory.steps[..segment.step] {
@@ -188,14 +234,30 @@ pub fn detour(
         closed: segment.closed,
         margin,
     };
-    rrt::plan(
-        &mut space,
-        &segment.from,
-        &segment.to,
-        &BUDGET,
-        index as u64,
-    )
-    .map(|p| p.waypoints)
+    rrt::plan(&mut space, &segment.from, &segment.to, &BUDGET, index as u64)
+        .map(|p| p.waypoints)
+        .map_err(|no| {
+            // Where an end is blocked, what blocks it is the collision to name.
+            let (q, t) = match no {
+                rrt::NoPath::StartBlocked => (&segment.from, 0.0),
+                rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
+                _ => return (no, None),
+            };
+            let start: f64 = trajectory.segments[..index].iter().map(|s| s.duration).sum();
+            let still = Sweep::Still(q);
+            let hit = c
+                .sweep(step, segment.closed, &still, margin, start + t, None)
+                .map(|(what, other, time, at)| Collision {
+                    step: segment.step,
+                    task: step.task.unwrap_or(0),
+                    op: step.op.unwrap_or(0),
+                    what,
+                    other,
+                    time,
+                    at,
+                });
+            (no, hit)
+        })
 }
 
 /// The robot's joint space as the planner sees it during one step.
@@ -344,38 +406,17 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// The part of a step's task (the last task's for the return home).
     fn task_part(&self, step: &Step) -> Option<usize> {
-        let tasks = &self.model.program.tasks;
-        step.task
-            .map_or(tasks.last(), |t| tasks.get(t))
-            .map(|t| t.part.0)
+        task_part(self.model, step)
     }
 
     /// The gripper (its jaws `closed` or open) and the carried part in a step.
     fn tool_bodies(&self, step: &Step, closed: bool) -> Vec<(Body, Role)> {
         let robot = &self.model.robot;
         let shape = &self.model.gripper.shape;
-        let part = self.task_part(step);
-        let grasp = part.map(|p| self.scene.shapes[p].grasp);
-        let jaws = grasp.map_or(
-            Jaws {
-                gap: self.model.gripper.opening.1,
-                along_x: true,
-                reach: shape.reach,
-            },
-            |g| {
-                let b = self.scene.shapes[part.unwrap_or(0)].local.bounds();
-                let along_x = b.is_none_or(|b| b.max[0] - b.min[0] <= b.max[1] - b.min[1]);
-                let open = (g.width + 2.0 * OPEN_GAP).min(self.model.gripper.opening.1);
-                Jaws {
-                    gap: if closed { g.width } else { open.max(g.width) },
-                    along_x,
-                    reach: shape.reach.min(g.hang / 2.0),
-                }
-            },
-        );
-        let link = self.links.iter().map(|b| b.link).max().unwrap_or(0) + 1;
+        let jaws = jaws(self.model, self.scene, step, closed);
+        // The gripper is bolted to the last link: it counts as that link.
+        let link = self.links.iter().map(|b| b.link).max().unwrap_or(0);
         let mut out: Vec<(Body, Role)> =
             bodies::gripper(robot, &self.model.gripper.name, shape, jaws, link)
                 .into_iter()
@@ -452,7 +493,7 @@ impl<'a> Checker<'a> {
                     (movers[m].0.name.clone(), self.obstacle_name(*obstacle))
                 });
                 if d - margin <= TOUCH {
-                    let at = middle(&p.aabb, &standing.aabb);
+                    let at = contact_point(p, standing);
                     return Some((
                         movers[m].0.name.clone(),
                         self.obstacle_name(*obstacle),
@@ -473,7 +514,7 @@ impl<'a> Checker<'a> {
                     let d = distance(&placed[a], &placed[b]);
                     note(d, &|| (movers[a].0.name.clone(), movers[b].0.name.clone()));
                     if d - margin <= TOUCH {
-                        let at = middle(&placed[a].aabb, &placed[b].aabb);
+                        let at = contact_point(&placed[a], &placed[b]);
                         return Some((
                             movers[a].0.name.clone(),
                             movers[b].0.name.clone(),
@@ -564,12 +605,12 @@ impl<'a> Checker<'a> {
     fn self_checked(&self, a: Role, b: Role) -> bool {
         let neighbours = |a: usize, b: usize| {
             let (lo, hi) = (a.min(b), a.max(b));
-            (lo + 1..hi).all(|r| self.slides[r])
+            hi - lo <= 2 || (lo + 1..hi).all(|r| self.slides[r])
         };
         match (a, b) {
             (Role::Link(a), Role::Link(b)) => !neighbours(a, b),
             (Role::Link(l), Role::Gripper) | (Role::Gripper, Role::Link(l)) => {
-                !neighbours(l, self.last_rank + 1)
+                !neighbours(l, self.last_rank)
             }
             (Role::Link(_), Role::Carried) | (Role::Carried, Role::Link(_)) => true,
             _ => false,
@@ -607,6 +648,46 @@ impl<'a> Checker<'a> {
                         (1.5 * rate * top).min(joints[k].vmax)
                     })
                     .collect()
+            }
+        }
+    }
+}
+
+/// The part of a step's task (the last task's for the return home).
+fn task_part(model: &Model, step: &Step) -> Option<usize> {
+    let tasks = &model.program.tasks;
+    step.task
+        .map_or(tasks.last(), |t| tasks.get(t))
+        .map(|t| t.part.0)
+}
+
+/// How the gripper's jaws stand in a step: closed on the task's part, or
+/// open a little wider ([`OPEN_GAP`] each side, at most the opening), across
+/// its narrower side; the fingertips reach at most half its height down.
+pub fn jaws(model: &Model, scene: &Scene, step: &Step, closed: bool) -> Jaws {
+    let shape = &model.gripper.shape;
+    let opening = model.gripper.opening.1;
+    match task_part(model, step) {
+        None => Jaws {
+            gap: opening,
+            along_x: true,
+            reach: shape.reach,
+        },
+        Some(p) => {
+            let s = &scene.shapes[p];
+            let along_x = s
+                .local
+                .bounds()
+                .is_none_or(|b| b.max[0] - b.min[0] <= b.max[1] - b.min[1]);
+            let open = (s.grasp.width + 2.0 * OPEN_GAP).min(opening);
+            Jaws {
+                gap: if closed {
+                    s.grasp.width
+                } else {
+                    open.max(s.grasp.width)
+                },
+                along_x,
+                reach: shape.reach.min(s.grasp.hang / 2.0),
             }
         }
     }
@@ -652,6 +733,15 @@ fn distance(a: &Placed, b: &Placed) -> f64 {
     exact(&a.shape, &b.shape)
 }
 
+/// Where two bodies meet: the middle of their nearest points (or deepest,
+/// where they overlap), else of the box their boxes share.
+fn contact_point(a: &Placed, b: &Placed) -> [f64; 3] {
+    match query::contact(&a.pose, &*a.shape, &b.pose, &*b.shape, 1e-3) {
+        Ok(Some(c)) => [0, 1, 2].map(|k| 0.5 * (c.point1[k] + c.point2[k])),
+        _ => middle(&a.aabb, &b.aabb),
+    }
+}
+
 /// The middle of the box two boxes share.
 fn middle(a: &Aabb, b: &Aabb) -> [f64; 3] {
     [0, 1, 2].map(|k| 0.5 * (a.mins[k].max(b.mins[k]) + a.maxs[k].min(b.maxs[k])))
@@ -681,6 +771,55 @@ fn record(nearest: &mut Vec<Nearest>, task: Option<usize>, d: f64, what: String,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The checker of a shipped example and its compiled trajectory.
+    fn example(name: &str) -> (Model, Scene, Trajectory) {
+        let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).expect("readable");
+        let source = crate::SourceFile::new(name, text);
+        let Ok((model, scene, _)) = crate::checked_program(&source, "a test") else {
+            panic!("{name} checks");
+        };
+        let Ok(compiled) = super::super::lower(&model, &scene) else {
+            panic!("{name} compiles");
+        };
+        (model, scene, compiled.trajectory)
+    }
+
+    #[test]
+    fn a_wrist_folded_onto_the_base_is_a_self_collision() {
+        // The UR5e's upper arm straight up (shoulder −90°), the elbow folded
+        // 160° and wrist 2 at 180° turn the wrist back into the base's
+        // column.
+        let (model, scene, trajectory) = example("ur5e-pendulum");
+        let c = Checker::new(&model, &scene, &trajectory);
+        let q = [0.0, -90.0f64, 160.0, 0.0, 180.0, 0.0].map(f64::to_radians);
+        let hit = c.sweep(&trajectory.steps[0], false, &Sweep::Still(&q), 0.0, 0.0, None);
+        let (what, other, _, _) = hit.expect("a self-collision");
+        assert_eq!((what.as_str(), other.as_str()), ("Arm/base", "Arm/wrist2"));
+        // At home the arm is clear of itself.
+        let home = model.robot.home.clone();
+        let free = c.sweep(&trajectory.steps[0], false, &Sweep::Still(&home), 0.0, 0.0, None);
+        assert_eq!(free, None);
+    }
+
+    #[test]
+    fn neighbours_are_within_two_links_or_joined_by_slides() {
+        // The thesis robot: column, arm (a slide), quill (a slide), and the
+        // gripper on the quill: no pair of them is checked.
+        let (model, scene, trajectory) = example("sample4");
+        let c = Checker::new(&model, &scene, &trajectory);
+        assert_eq!(c.ranks, [0, 1, 2]);
+        assert_eq!(c.slides[..3], [false, true, true]);
+        assert!(!c.self_checked(Role::Link(0), Role::Gripper));
+        // The UR5e: the base's column and the wrist's links are three apart.
+        let (model, scene, trajectory) = example("ur5e-pendulum");
+        let c = Checker::new(&model, &scene, &trajectory);
+        assert!(c.self_checked(Role::Link(0), Role::Link(3)));
+        assert!(!c.self_checked(Role::Link(2), Role::Link(4)));
+        assert!(c.self_checked(Role::Link(2), Role::Gripper));
+        assert!(!c.self_checked(Role::Link(3), Role::Gripper));
+    }
 
     #[test]
     fn a_held_part_hangs_below_the_tool() {

@@ -1,4 +1,7 @@
 // asmc compile --rate 10 -o /dev/null
+// P2 waits 18 mm from the robot's axis (W0303: a small move of the tool
+// needs a large turn of the base there); the column that stands there goes
+// through P2's stock (E0304), which the warning still accompanies.
 units mm deg
 
 part P1 = box(40, 40, 20)

@@ -1,4 +1,7 @@
 // asmc compile --rate 10 -o /dev/null
+// P2 waits on the robot's axis, where its base angle is undefined (E0301); but
+// a real column stands there, and P2's stock is inside it: the collision,
+// at 0 s, comes first (E0304).
 units mm deg
 
 part P1 = box(40, 40, 20)

@@ -13,12 +13,12 @@ workcell Cell {
     amax 180 deg/s2
   }
   gripper Grip opening 0..130 actuation 0.2 s
-  stock P1 at (300, 300, 0)
+  stock P1 at (400, 200, 0)
 }
 
 program Move on Cell {
   T1 "Move P1." {
     pick P1
-    place P1 on Table at (400, -100, 0)
+    place P1 on Table at (450, -150, 0)
   }
 }
