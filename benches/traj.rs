@@ -8,6 +8,9 @@
 //! numeric (the SCARA), through `kin::inverse` with its choice of turns and
 //! branch, and the compilation of the UR5e pendulum.
 //!
+//! Then the collision pass alone on the examples, and a lowering whose
+//! joint move is planned around a wall.
+//!
 //! Run with `cargo bench --bench traj`.
 
 use asmc::diagnostics::SourceFile;
@@ -71,8 +74,50 @@ fn main() {
             trajectory.duration()
         );
     }
+    collisions();
     inverse_kinematics(&mut next);
     closed_forms(&mut next);
+}
+
+/// The collision pass alone, over every segment of each example (the best
+/// of five runs), and the planner's detour of the wall golden.
+fn collisions() {
+    for example in [
+        "examples/pendulum",
+        "examples/ur5e-pendulum",
+        "examples/scara-sample4",
+        "tests/ui/kin/detour_around_wall",
+    ] {
+        let path = format!("{}/{example}.asm", env!("CARGO_MANIFEST_DIR"));
+        let file = SourceFile::new(example, std::fs::read_to_string(path).expect("readable"));
+        let (model, scene, _) = asmc::checked_program(&file, "a benchmark").expect("checks");
+        let compiled = asmc::traj::lower(&model, &scene)
+            .map_err(|e| e.len())
+            .expect("compiles");
+        let trajectory = &compiled.trajectory;
+        let best = (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                let report =
+                    asmc::traj::collide::check(&model, &scene, trajectory, model.clearance);
+                assert!(report.collision.is_none());
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min);
+        let t = Instant::now();
+        let lowered = asmc::traj::lower(&model, &scene)
+            .map_err(|e| e.len())
+            .expect("compiles");
+        let lowering = t.elapsed().as_secs_f64();
+        println!(
+            "{example}: collision checks of {} segments in {:.1} ms ({:.0} µs per segment); lowering with them {:.1} ms, {} detours",
+            trajectory.segments.len(),
+            best * 1e3,
+            best / trajectory.segments.len() as f64 * 1e6,
+            lowering * 1e3,
+            lowered.detours.len()
+        );
+    }
 }
 
 /// Microseconds per `kin::inverse` of random reachable poses, from a nearby

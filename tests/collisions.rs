@@ -45,7 +45,10 @@ fn the_examples_compile_without_detours_and_touch_nothing_at_100_hz() {
             model.program.tasks.len(),
             "{name}"
         );
-        assert!(c.nearest.iter().all(|n| n.distance > collide::TOUCH), "{name}");
+        assert!(
+            c.nearest.iter().all(|n| n.distance > collide::TOUCH),
+            "{name}"
+        );
     }
 }
 
@@ -60,7 +63,7 @@ fn a_move_through_a_wall_is_planned_over_it_and_clear_at_1_khz() {
         (d.hit.what.as_str(), d.hit.other.as_str()),
         ("Grip/body", "Wall")
     );
-    assert_eq!(d.waypoints.len(), 4);
+    assert_eq!(d.waypoints.len(), 3);
     assert!(d.duration > d.default_duration);
     // The path in the trajectory is the planned one, and it is clear at
     // every millisecond, within every joint's limits.
@@ -113,7 +116,10 @@ fn walled(wall_x: i32, via: (i32, i32, i32)) -> String {
     )
     .replace(
         "move P via (110, -10, 30) to (110, -10, 10)",
-        &format!("move P via ({}, {}, {}) to (110, -10, 10)", via.0, via.1, via.2),
+        &format!(
+            "move P via ({}, {}, {}) to (110, -10, 10)",
+            via.0, via.1, via.2
+        ),
     )
 }
 

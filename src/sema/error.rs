@@ -182,7 +182,9 @@ pub enum SemaError {
     #[error("the workcell has a second {what}")]
     #[diagnostic(
         code(asmc::E0131),
-        help("a workcell has one table, one robot, one gripper, and at most one `home` and one `clearance`")
+        help(
+            "a workcell has one table, one robot, one gripper, and at most one `home` and one `clearance`"
+        )
     )]
     SecondMember {
         what: &'static str,

@@ -280,19 +280,34 @@ pub struct GripperShape {
     pub finger: [f64; 3],
     /// How far the fingertips reach below the grasp point, m.
     pub reach: f64,
+    /// Whether the body's width is fitted to the parts (no `body` given):
+    /// as wide as the jaws open for the widest part grasped, and the fingers.
+    pub fitted: bool,
 }
 
 impl GripperShape {
     /// The shape of a gripper that opens to `opening` when none is given:
     /// 5 mm fingers 20 mm wide and 30 mm long reaching 5 mm down, on a body
-    /// 40 mm deep and high as wide as the open jaws.
+    /// 40 mm deep and high as wide as the open jaws (fitted to the parts
+    /// when they are known: [`GripperShape::fitted_to`]).
     pub fn default_for(opening: f64) -> GripperShape {
         let finger = [0.005, 0.02, 0.03];
         GripperShape {
             body: [opening + 2.0 * finger[0], 0.04, 0.04],
             finger,
             reach: 0.005,
+            fitted: true,
         }
+    }
+
+    /// The shape with a fitted body as wide as the jaws open (`gap`) for
+    /// the widest part grasped, at most `opening`, and both fingers.
+    pub fn fitted_to(&self, gap: f64, opening: f64) -> GripperShape {
+        let mut g = *self;
+        if g.fitted {
+            g.body[0] = gap.min(opening) + 2.0 * g.finger[0];
+        }
+        g
     }
 
     /// How far the gripper rises above the grasp point, m.

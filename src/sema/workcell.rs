@@ -397,6 +397,7 @@ fn check_gripper(
     }
     if let Some((b, _)) = body {
         shape.body = b;
+        shape.fitted = false;
     }
     if let Some((r, s)) = reach {
         if r > shape.finger[2] {

@@ -435,7 +435,14 @@ pub fn gripper(robot: &Robot, name: &str, g: &GripperShape, jaws: Jaws, link: us
         .into_iter()
         .map(|(part, size, centre)| {
             let (shape, local) = cuboid(size.map(|s| s / 2.0), centre);
-            rigid(robot, &format!("{name}/{part}"), Mount::Tool, local, shape, link)
+            rigid(
+                robot,
+                &format!("{name}/{part}"),
+                Mount::Tool,
+                local,
+                shape,
+                link,
+            )
         })
         .collect()
 }

@@ -23,7 +23,7 @@ use super::rrt;
 use super::steps::{GripperEvent, Step, StepKind};
 use super::{Motion, Segment, Trajectory};
 use crate::geom::Scene;
-use crate::sema::model::Model;
+use crate::sema::model::{GripperShape, Model};
 use bodies::{Body, Frames, Jaws, OPEN_GAP, Placed};
 use nalgebra::Vector3;
 use parry3d_f64::bounding_volume::Aabb;
@@ -234,30 +234,39 @@ pub fn detour(
         closed: segment.closed,
         margin,
     };
-    rrt::plan(&mut space, &segment.from, &segment.to, &BUDGET, index as u64)
-        .map(|p| p.waypoints)
-        .map_err(|no| {
-            // Where an end is blocked, what blocks it is the collision to name.
-            let (q, t) = match no {
-                rrt::NoPath::StartBlocked => (&segment.from, 0.0),
-                rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
-                _ => return (no, None),
-            };
-            let start: f64 = trajectory.segments[..index].iter().map(|s| s.duration).sum();
-            let still = Sweep::Still(q);
-            let hit = c
-                .sweep(step, segment.closed, &still, margin, start + t, None)
-                .map(|(what, other, time, at)| Collision {
-                    step: segment.step,
-                    task: step.task.unwrap_or(0),
-                    op: step.op.unwrap_or(0),
-                    what,
-                    other,
-                    time,
-                    at,
-                });
-            (no, hit)
-        })
+    rrt::plan(
+        &mut space,
+        &segment.from,
+        &segment.to,
+        &BUDGET,
+        index as u64,
+    )
+    .map(|p| p.waypoints)
+    .map_err(|no| {
+        // Where an end is blocked, what blocks it is the collision to name.
+        let (q, t) = match no {
+            rrt::NoPath::StartBlocked => (&segment.from, 0.0),
+            rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
+            _ => return (no, None),
+        };
+        let start: f64 = trajectory.segments[..index]
+            .iter()
+            .map(|s| s.duration)
+            .sum();
+        let still = Sweep::Still(q);
+        let hit = c
+            .sweep(step, segment.closed, &still, margin, start + t, None)
+            .map(|(what, other, time, at)| Collision {
+                step: segment.step,
+                task: step.task.unwrap_or(0),
+                op: step.op.unwrap_or(0),
+                what,
+                other,
+                time,
+                at,
+            });
+        (no, hit)
+    })
 }
 
 /// The robot's joint space as the planner sees it during one step.
@@ -351,7 +360,7 @@ struct Checker<'a> {
 
 impl<'a> Checker<'a> {
     fn new(model: &'a Model, scene: &'a Scene, trajectory: &'a Trajectory) -> Checker<'a> {
-        let (links, _unread) = bodies::links(&model.robot, &model.gripper.shape);
+        let (links, _unread) = bodies::links(&model.robot, &gripper_shape(model, scene));
         let mut distinct: Vec<usize> = links.iter().map(|b| b.link).collect();
         distinct.sort_unstable();
         distinct.dedup();
@@ -413,7 +422,7 @@ impl<'a> Checker<'a> {
     /// The gripper (its jaws `closed` or open) and the carried part in a step.
     fn tool_bodies(&self, step: &Step, closed: bool) -> Vec<(Body, Role)> {
         let robot = &self.model.robot;
-        let shape = &self.model.gripper.shape;
+        let shape = &gripper_shape(self.model, self.scene);
         let jaws = jaws(self.model, self.scene, step, closed);
         // The gripper is bolted to the last link: it counts as that link.
         let link = self.links.iter().map(|b| b.link).max().unwrap_or(0);
@@ -653,6 +662,20 @@ impl<'a> Checker<'a> {
     }
 }
 
+/// The gripper's shape, its body fitted to the widest part grasped where
+/// the program gives none.
+pub fn gripper_shape(model: &Model, scene: &Scene) -> GripperShape {
+    let widest = scene
+        .shapes
+        .iter()
+        .map(|s| s.grasp.width)
+        .fold(0.0, f64::max);
+    model
+        .gripper
+        .shape
+        .fitted_to(widest + 2.0 * OPEN_GAP, model.gripper.opening.1)
+}
+
 /// The part of a step's task (the last task's for the return home).
 fn task_part(model: &Model, step: &Step) -> Option<usize> {
     let tasks = &model.program.tasks;
@@ -665,7 +688,7 @@ fn task_part(model: &Model, step: &Step) -> Option<usize> {
 /// open a little wider ([`OPEN_GAP`] each side, at most the opening), across
 /// its narrower side; the fingertips reach at most half its height down.
 pub fn jaws(model: &Model, scene: &Scene, step: &Step, closed: bool) -> Jaws {
-    let shape = &model.gripper.shape;
+    let shape = &gripper_shape(model, scene);
     let opening = model.gripper.opening.1;
     match task_part(model, step) {
         None => Jaws {
@@ -794,12 +817,26 @@ mod tests {
         let (model, scene, trajectory) = example("ur5e-pendulum");
         let c = Checker::new(&model, &scene, &trajectory);
         let q = [0.0, -90.0f64, 160.0, 0.0, 180.0, 0.0].map(f64::to_radians);
-        let hit = c.sweep(&trajectory.steps[0], false, &Sweep::Still(&q), 0.0, 0.0, None);
+        let hit = c.sweep(
+            &trajectory.steps[0],
+            false,
+            &Sweep::Still(&q),
+            0.0,
+            0.0,
+            None,
+        );
         let (what, other, _, _) = hit.expect("a self-collision");
         assert_eq!((what.as_str(), other.as_str()), ("Arm/base", "Arm/wrist2"));
         // At home the arm is clear of itself.
         let home = model.robot.home.clone();
-        let free = c.sweep(&trajectory.steps[0], false, &Sweep::Still(&home), 0.0, 0.0, None);
+        let free = c.sweep(
+            &trajectory.steps[0],
+            false,
+            &Sweep::Still(&home),
+            0.0,
+            0.0,
+            None,
+        );
         assert_eq!(free, None);
     }
 

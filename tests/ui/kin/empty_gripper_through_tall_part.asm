@@ -18,7 +18,7 @@ workcell Cell {
     joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
     joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
   }
-  gripper Grip opening 0..80 actuation 0.2 s
+  gripper Grip opening 0..80 actuation 0.2 s body (90, 40, 40)
   stock P at (-330, 300, 0)
   stock Tall at (-400, 360, 0) yaw -90 deg
   home theta1 0, a2 300, d3 0, roll 0
