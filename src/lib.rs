@@ -168,6 +168,23 @@ pub struct Compiled {
 }
 
 /// Check, plan and compile a source file, checking it once.
+/// A program that plans, and compiles but for a collision: its model,
+/// scene, plan and trajectory, and the collision (what `asmc render` marks).
+pub fn collided(file: &SourceFile) -> Option<(Compiled, traj::collide::Collision)> {
+    let (model, scene, _) = checked_program(file, "the pictures").ok()?;
+    let (plan, _) = plan::plan(&model, &scene).ok()?;
+    let (trajectory, hit) = traj::lower::collided(&model, &scene)?;
+    Some((
+        Compiled {
+            model,
+            scene,
+            plan,
+            trajectory,
+        },
+        hit,
+    ))
+}
+
 pub fn plan_and_compile(
     file: &SourceFile,
 ) -> Result<(Compiled, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {

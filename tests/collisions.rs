@@ -137,3 +137,24 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_urdf_collision_mesh_is_its_convex_hull_and_an_unreadable_one_a_bar() {
+    let source = file("tests/ui/kin/collision_mesh_not_read.asm");
+    let (model, scene, _) = asmc::checked_program(&source, "a test").expect("checks");
+    let shape = collide::gripper_shape(&model, &scene);
+    let (links, unread) = collide::bodies::links(&model.robot, &shape);
+    let unread: Vec<&str> = unread.iter().map(|(link, _)| link.as_str()).collect();
+    assert_eq!(unread, ["upper_arm_link", "forearm_link"]);
+    // The base's box, 150 × 150 × 90 mm, from its STL's hull.
+    let base = links
+        .iter()
+        .find(|b| b.name == "base_link")
+        .expect("the base's mesh");
+    let frames = collide::bodies::Frames::new(&model.robot, &model.robot.home);
+    let b = base.placed(&frames).aabb;
+    let size = [0, 1, 2].map(|k| ((b.maxs[k] - b.mins[k]) * 1e3).round());
+    assert_eq!(size, [150.0, 150.0, 90.0]);
+    // The two links without a readable mesh are bars, named after their joints.
+    assert!(links.iter().any(|b| b.name == "Arm/shoulder_lift_joint"));
+}

@@ -521,12 +521,11 @@ fn the_animated_scene_is_valid_gltf_timed_like_the_trajectory() {
         );
         let samples = trajectory.sample(25.0).expect("validated");
         assert_eq!(times.len(), samples.len());
-        // The table, every part, the robot's column, arm and wrist, the root.
-        assert_eq!(
-            doc["nodes"].as_array().expect("nodes").len(),
-            1 + model.parts.len() + 3 + 1,
-            "{name}"
-        );
+        // The table, every part, the robot's column, arm and wrist, the
+        // gripper's body and two fingers, the root.
+        let nodes = doc["nodes"].as_array().expect("nodes");
+        assert_eq!(nodes.len(), 1 + model.parts.len() + 3 + 3 + 1, "{name}");
+        assert!(nodes.iter().any(|n| n["name"] == "Grip/finger 2"), "{name}");
         assert_eq!(
             bytes,
             asmc::emit::gltf::glb(&model, &scene, &trajectory, 25.0)

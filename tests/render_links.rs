@@ -272,7 +272,7 @@ fn urdf_cell(name: &str) -> PathBuf {
     std::fs::write(dir.join("arm.urdf"), urdf).expect("write");
     std::fs::write(
         dir.join("cell.asm"),
-        "units mm deg\n\npart P1 = box(40, 40, 20)\n\nworkcell Cell {\n  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)\n  robot Arm urdf \"arm.urdf\" {\n    tool (0, 0, 150)\n    amax 180 deg/s2\n  }\n  gripper Grip opening 0..130 actuation 0.2 s\n  stock P1 at (300, 300, 0)\n}\n\nprogram Move on Cell {\n  T1 \"Move P1.\" {\n    pick P1\n    place P1 on Table at (400, -100, 0)\n  }\n}\n",
+        "units mm deg\n\npart P1 = box(40, 40, 20)\n\nworkcell Cell {\n  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)\n  robot Arm urdf \"arm.urdf\" {\n    tool (0, 0, 150)\n    amax 180 deg/s2\n  }\n  gripper Grip opening 0..130 actuation 0.2 s\n  stock P1 at (400, 200, 0)\n}\n\nprogram Move on Cell {\n  T1 \"Move P1.\" {\n    pick P1\n    place P1 on Table at (450, -150, 0)\n  }\n}\n",
     )
     .expect("write");
     dir

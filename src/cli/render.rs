@@ -1,14 +1,29 @@
 //! `asmc render`: the pictures written into a directory, whole or not at all.
 
 use super::args::Format;
-use super::console::{load, report, unwritten};
+use super::console::{read, report, unwritten};
 use std::path::Path;
 use std::process::ExitCode;
 
 pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
-    let (file, compiled) = match load(path, Format::Human, crate::plan_and_compile) {
-        Ok(loaded) => loaded,
+    let file = match read(path, Format::Human) {
+        Ok(file) => file,
         Err(code) => return code,
+    };
+    let (compiled, collision) = match crate::plan_and_compile(&file) {
+        Ok((compiled, warnings)) => {
+            report(&file, &warnings, Format::Human);
+            (compiled, None)
+        }
+        // A program that fails only for a collision is drawn with it marked
+        // (its diagnostic reported first); the exit stays a failure.
+        Err(diagnostics) => {
+            let code = report(&file, &diagnostics, Format::Human);
+            match crate::collided(&file) {
+                Some((compiled, hit)) => (compiled, Some(hit)),
+                None => return code,
+            }
+        }
     };
     let crate::Compiled {
         model,
@@ -19,7 +34,8 @@ pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
     // The pictures are drawn from validated samples (E0320–E0325), as the
     // trajectory files are written from them.
     let drawn = crate::emit::render::render(&model, &plan, &trajectory, &scene).and_then(|svg| {
-        crate::emit::gltf::glb(&model, &scene, &trajectory, 25.0).map(|glb| (svg, glb))
+        crate::emit::gltf::glb_marked(&model, &scene, &trajectory, 25.0, collision.as_ref())
+            .map(|glb| (svg, glb))
     });
     let (pictures, (glb, warnings)) = match drawn {
         Ok(drawn) => drawn,
@@ -44,5 +60,17 @@ pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
         names.join(", "),
         dir.display()
     );
-    ExitCode::SUCCESS
+    match collision {
+        Some(hit) => {
+            say!(
+                "{}: scene.glb marks where `{}` meets `{}`, at {} s",
+                file.name,
+                hit.what,
+                hit.other,
+                crate::base::rounded(hit.time, 3)
+            );
+            ExitCode::from(1)
+        }
+        None => ExitCode::SUCCESS,
+    }
 }

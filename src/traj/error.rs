@@ -49,6 +49,21 @@ pub enum KinError {
         span: Span,
     },
 
+    #[error("the collision mesh of link `{link}` is not checked: {why}")]
+    #[diagnostic(
+        code(asmc::W0313),
+        severity(Warning),
+        help(
+            "the link is checked as a bar from its joint to the next; convert the mesh to a readable STL (e.g. with meshlab or blender) to check its real shape"
+        )
+    )]
+    MeshNotChecked {
+        link: String,
+        why: String,
+        #[label("the robot whose link it is")]
+        span: Span,
+    },
+
     #[error("`{what}` hits `{other}` during `{step}`")]
     #[diagnostic(code(asmc::E0304))]
     Collision {

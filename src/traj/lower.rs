@@ -77,23 +77,51 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     if let Some(e) = report.failure {
         failures.push(((e.0, 1), e.1));
     }
+    let mut warnings = report.unchecked;
+    warnings.extend(solved.warnings);
     match failures.into_iter().min_by_key(|(at, _)| *at) {
         // The warnings met on the way are worth knowing too.
-        Some((_, e)) => Err(solved.warnings.into_iter().chain([e]).collect()),
+        Some((_, e)) => Err(warnings.into_iter().chain([e]).collect()),
         None => Ok(Compiled {
             trajectory,
-            warnings: solved.warnings,
+            warnings,
             detours,
             nearest: report.nearest,
         }),
     }
 }
 
+/// The trajectory of a program whose one failure is a collision, and the
+/// collision: what the pictures mark. `None` when the program compiles, or
+/// fails for another reason first.
+pub fn collided(model: &Model, scene: &Scene) -> Option<(Trajectory, Collision)> {
+    let planned = steps::plan(model, scene);
+    let solved = solve::solve(&model.robot, &planned.steps);
+    if planned.failure.is_some() || solved.failure.is_some() {
+        return None;
+    }
+    let segments = time(&model.robot, &planned.steps, &solved.solutions);
+    let mut trajectory = Trajectory {
+        robot: model.robot.clone(),
+        steps: planned.steps,
+        segments,
+    };
+    if cycle_bound(&trajectory, trajectory.steps.len()).is_some() {
+        return None;
+    }
+    match clear(model, scene, &mut trajectory).0.failure {
+        Some((_, KinError::Collision { hit, .. })) => Some((trajectory, hit)),
+        _ => None,
+    }
+}
+
 /// What the collision pass leaves: the first collision no path was found
-/// around (its step and diagnostic), and the nearest approach per task.
+/// around (its step and diagnostic), the nearest approach per task, and the
+/// link meshes it could not check (W0313).
 struct Cleared {
     failure: Option<(usize, KinError)>,
     nearest: Vec<collide::Nearest>,
+    unchecked: Vec<KinError>,
 }
 
 /// Check the trajectory for collisions; where a joint move collides, plan a
@@ -104,10 +132,20 @@ fn clear(model: &Model, scene: &Scene, trajectory: &mut Trajectory) -> (Cleared,
     let mut detours: Vec<Detour> = Vec::new();
     loop {
         let report = collide::check(model, scene, trajectory, model.clearance);
+        let unchecked = report
+            .unread
+            .iter()
+            .map(|(link, why)| KinError::MeshNotChecked {
+                link: link.clone(),
+                why: why.clone(),
+                span: model.robot.span,
+            })
+            .collect();
         let Some(hit) = report.collision else {
             let cleared = Cleared {
                 failure: None,
                 nearest: report.nearest,
+                unchecked,
             };
             return (cleared, detours);
         };
@@ -142,13 +180,14 @@ fn clear(model: &Model, scene: &Scene, trajectory: &mut Trajectory) -> (Cleared,
             }
             found => {
                 let (why, hit) = match found {
-                    Some(Err((no, end))) => (Some(no), end.unwrap_or(hit)),
+                    Some(Err(no)) => (Some(no.why), no.blocked.map_or(hit, |e| *e)),
                     _ => (None, hit),
                 };
                 let at = hit.step;
                 let cleared = Cleared {
                     failure: Some((at, collision_error(trajectory, hit, why))),
                     nearest: report.nearest,
+                    unchecked,
                 };
                 return (cleared, detours);
             }

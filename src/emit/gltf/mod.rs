@@ -6,7 +6,9 @@
 //! wrist rod — driven by the compiled joints; any other robot as its links
 //! (`links.rs`), each moved to its joint's frame at every sample. Every part
 //! follows its stock pose, the gripper while carried, then its final pose.
-//! Units are metres, z up (glTF's y up is reached by one rotation at the
+//! The gripper is drawn as the collision checks see it (its body and two
+//! fingers, open or closed), and a collision found is a red cube where and
+//! from when it happens ([`glb_marked`]). Units are metres, z up (glTF's y up is reached by one rotation at the
 //! root).
 
 mod links;
@@ -17,6 +19,8 @@ pub use links::{MAX_SCENE_TRIANGLES, MeshNotDrawn, bar_radius};
 use crate::geom::{Scene, Shape, Stack};
 use crate::kin;
 use crate::sema::model::{Model, Part, PartId, RobotKind};
+use crate::traj::collide::bodies::{self, Frames, Mount};
+use crate::traj::collide::{self, Collision};
 use crate::traj::{KinError, Trajectory};
 use serde_json::{Value, json};
 
@@ -140,6 +144,7 @@ const PALETTE: [[f64; 3]; 8] = [
 /// The materials after the palette's.
 const TABLE_MATERIAL: usize = PALETTE.len();
 const ROBOT_MATERIAL: usize = PALETTE.len() + 1;
+const COLLISION_MATERIAL: usize = PALETTE.len() + 2;
 
 fn materials() -> Vec<Value> {
     let mut materials: Vec<Value> = PALETTE
@@ -148,6 +153,7 @@ fn materials() -> Vec<Value> {
         .collect();
     materials.push(json!({"name": "table", "pbrMetallicRoughness": {"baseColorFactor": [0.85, 0.85, 0.82, 1.0], "metallicFactor": 0.0}}));
     materials.push(json!({"name": "robot", "pbrMetallicRoughness": {"baseColorFactor": [0.25, 0.25, 0.28, 1.0], "metallicFactor": 0.6}}));
+    materials.push(json!({"name": "collision", "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.1, 0.1, 1.0], "metallicFactor": 0.0}}));
     materials
 }
 
@@ -215,6 +221,18 @@ pub fn glb(
     trajectory: &Trajectory,
     rate: f64,
 ) -> Result<(Vec<u8>, Vec<MeshNotDrawn>), Box<KinError>> {
+    glb_marked(model, scene, trajectory, rate, None)
+}
+
+/// [`glb`], with a collision marked: a red cube at where it is, named after
+/// the two bodies and the time, shown from that time on.
+pub fn glb_marked(
+    model: &Model,
+    scene: &Scene,
+    trajectory: &Trajectory,
+    rate: f64,
+    collision: Option<&Collision>,
+) -> Result<(Vec<u8>, Vec<MeshNotDrawn>), Box<KinError>> {
     let mut b = Builder::default();
     let (tp, ti) = stack_mesh(&scene.table);
     let table = b.mesh(&tp, &ti, TABLE_MATERIAL);
@@ -247,7 +265,73 @@ pub fn glb(
     } else {
         warnings = serial_links(&mut a, model, &samples);
     }
+    gripper(&mut a, model, scene, trajectory, &samples);
+    if let Some(hit) = collision {
+        marker(&mut a, hit, &samples);
+    }
     Ok((document(a, model), warnings))
+}
+
+/// The gripper as the collision checks see it: its body and fingers, boxes
+/// in the tool frame, the fingers open or closed on the task's part.
+fn gripper(
+    a: &mut Animated,
+    model: &Model,
+    scene: &Scene,
+    trajectory: &Trajectory,
+    samples: &[crate::traj::Sample],
+) {
+    let shape = collide::gripper_shape(model, scene);
+    let cube = a.link_mesh(&mesh::Mesh::cuboid([1.0; 3]), ROBOT_MATERIAL);
+    let boxes: Vec<_> = samples
+        .iter()
+        .map(|s| {
+            let step = trajectory.step_at(s);
+            let jaws = collide::jaws(model, scene, step, s.closed);
+            let tool = *Frames::new(&model.robot, &s.positions).get(Mount::Tool);
+            (tool, bodies::gripper_boxes(&shape, jaws))
+        })
+        .collect();
+    for k in 0..3 {
+        let name = format!(
+            "{}/{}",
+            model.gripper.name,
+            ["body", "finger 1", "finger 2"][k]
+        );
+        let node = a.node(json!({"name": name, "mesh": cube}));
+        let (mut t, mut r, mut sc) = (Vec::new(), Vec::new(), Vec::new());
+        let mut previous = None;
+        for (tool, b) in &boxes {
+            let (_, size, centre) = b[k];
+            let at = tool * nalgebra::Translation3::new(centre[0], centre[1], centre[2]);
+            let (ti, ri) = links::trs(&at, previous);
+            previous = Some(ri);
+            t.extend(ti);
+            r.extend(ri);
+            sc.extend(size.map(|v| v as f32));
+        }
+        a.animate(node, t, Some(r), Some(sc));
+    }
+}
+
+/// A collision: a red cube of 20 mm where it is, from its time on (before,
+/// scaled to a millionth).
+fn marker(a: &mut Animated, hit: &Collision, samples: &[crate::traj::Sample]) {
+    let cube = a.link_mesh(&mesh::Mesh::cuboid([0.02; 3]), COLLISION_MATERIAL);
+    let name = format!(
+        "collision: {} with {} at {} s",
+        hit.what,
+        hit.other,
+        crate::base::rounded(hit.time, 3)
+    );
+    let node = a.node(json!({"name": name, "mesh": cube}));
+    let at = hit.at.map(|v| v as f32);
+    let t: Vec<f32> = samples.iter().flat_map(|_| at).collect();
+    let sc: Vec<f32> = samples
+        .iter()
+        .flat_map(|s| [if s.time >= hit.time { 1.0f32 } else { 1e-6 }; 3])
+        .collect();
+    a.animate(node, t, None, Some(sc));
 }
 
 /// A serial robot's links, each node at its joint's frame at every sample

@@ -207,8 +207,9 @@ pub fn reach(robot: &Robot, mount: Mount, offset: f64) -> Vec<f64> {
 }
 
 /// The robot's links as bodies (not the gripper), base first, and the
-/// meshes that could not be read (each then checked as a bar).
-pub fn links(robot: &Robot, gripper: &GripperShape) -> (Vec<Body>, Vec<String>) {
+/// collision meshes that could not be read (the link, and why; each link
+/// then checked as a bar).
+pub fn links(robot: &Robot, gripper: &GripperShape) -> (Vec<Body>, Vec<(String, String)>) {
     let n = robot.chain.links.len();
     let mut bodies = Vec::new();
     let mut unread = Vec::new();
@@ -221,7 +222,7 @@ pub fn links(robot: &Robot, gripper: &GripperShape) -> (Vec<Body>, Vec<String>) 
                 geometry_of[link] = true;
                 bodies.push(rigid(robot, &m.link, mount, iso(&m.origin), shape, link));
             }
-            Err(why) => unread.push(format!("{} ({why})", m.link)),
+            Err(why) => unread.push((m.link.clone(), why)),
         }
     }
     let radius = |k: usize| {

@@ -74,6 +74,9 @@ pub struct Nearest {
 pub struct Report {
     pub collision: Option<Collision>,
     pub nearest: Vec<Nearest>,
+    /// The links whose collision mesh could not be read (and why): each
+    /// is checked as a bar.
+    pub unread: Vec<(String, String)>,
 }
 
 /// A collision found by a sweep: what, the other, when (from the cycle's
@@ -123,7 +126,10 @@ impl Sweep<'_> {
 /// transfer, rotate, home).
 pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f64) -> Report {
     let mut c = Checker::new(model, scene, trajectory);
-    let mut report = Report::default();
+    let mut report = Report {
+        unread: std::mem::take(&mut c.unread),
+        ..Report::default()
+    };
     let mut segments = trajectory.segments.iter().enumerate().peekable();
     let mut start = 0.0;
     for (index, step) in trajectory.steps.iter().enumerate() {
@@ -220,7 +226,7 @@ pub fn detour(
     trajectory: &Trajectory,
     index: usize,
     clearance: f64,
-) -> Result<Vec<Vec<f64>>, (rrt::NoPath, Option<Collision>)> {
+) -> Result<Vec<Vec<f64>>, NoDetour> {
     let mut c = Checker::new(model, scene, trajectory);
     let segment = &trajectory.segments[index];
     for step in &trajectory.steps[..segment.step] {
@@ -247,7 +253,12 @@ pub fn detour(
         let (q, t) = match no {
             rrt::NoPath::StartBlocked => (&segment.from, 0.0),
             rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
-            _ => return (no, None),
+            _ => {
+                return NoDetour {
+                    why: no,
+                    blocked: None,
+                };
+            }
         };
         let start: f64 = trajectory.segments[..index]
             .iter()
@@ -256,17 +267,30 @@ pub fn detour(
         let still = Sweep::Still(q);
         let hit = c
             .sweep(step, segment.closed, &still, margin, start + t, None)
-            .map(|(what, other, time, at)| Collision {
-                step: segment.step,
-                task: step.task.unwrap_or(0),
-                op: step.op.unwrap_or(0),
-                what,
-                other,
-                time,
-                at,
+            .map(|(what, other, time, at)| {
+                Box::new(Collision {
+                    step: segment.step,
+                    task: step.task.unwrap_or(0),
+                    op: step.op.unwrap_or(0),
+                    what,
+                    other,
+                    time,
+                    at,
+                })
             });
-        (no, hit)
+        NoDetour {
+            why: no,
+            blocked: hit,
+        }
     })
+}
+
+/// Why no path was found around a collision: the planner's answer, and
+/// where an end of the move is blocked, what blocks it there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoDetour {
+    pub why: rrt::NoPath,
+    pub blocked: Option<Box<Collision>>,
 }
 
 /// The robot's joint space as the planner sees it during one step.
@@ -356,11 +380,12 @@ struct Checker<'a> {
     /// its arm, at a2 = 0 at its column), and the robot's own design keeps
     /// them apart.
     slides: Vec<bool>,
+    unread: Vec<(String, String)>,
 }
 
 impl<'a> Checker<'a> {
     fn new(model: &'a Model, scene: &'a Scene, trajectory: &'a Trajectory) -> Checker<'a> {
-        let (links, _unread) = bodies::links(&model.robot, &gripper_shape(model, scene));
+        let (links, unread) = bodies::links(&model.robot, &gripper_shape(model, scene));
         let mut distinct: Vec<usize> = links.iter().map(|b| b.link).collect();
         distinct.sort_unstable();
         distinct.dedup();
@@ -385,6 +410,7 @@ impl<'a> Checker<'a> {
             state: vec![State::InStock; model.parts.len()],
             last_rank: distinct.len().saturating_sub(1),
             slides,
+            unread,
             links,
             ranks,
         }
