@@ -4,8 +4,8 @@
 //! the robot's other links, by the cell's clearance in free motion.
 //!
 //! The check is continuous, by conservative advancement: at a time `t` the
-//! distance `d` of each pair is measured (parry3d; a box distance where it is
-//! far), and no point of a body can move faster than `Σ reach_j · v_j`
+//! distance `d` of each pair is measured (parry3d; the distance of their
+//! boxes or hulls, never more, where they are far), and no point of a body can move faster than `Σ reach_j · v_j`
 //! ([`bodies::Body::speed`]) with `v_j` the fastest joint `j` goes in the
 //! segment; so nothing can meet before `t + (d − margin) / (V_a + V_b)`, the
 //! next time measured. A pair closer than [`TOUCH`] (beyond the margin) is a
@@ -14,7 +14,8 @@
 //! Allowed contacts are few: the gripper with the part of its task (from
 //! the pick's descent to the place's retreat), the carried part with what
 //! it touches in its stock pose (while grasped and lifted) and in its goal
-//! (while it descends to the insertion and is inserted), a link with its neighbours, the base with the table.
+//! (while it descends to the insertion and is inserted), a link with its
+//! neighbours, the base with the table.
 
 pub mod bodies;
 pub mod shapes;
@@ -54,15 +55,30 @@ pub struct Collision {
     pub other: String,
     /// When, from the start of the cycle, s.
     pub time: f64,
-    /// Near where, m: the middle of the two bodies' shared box.
+    /// Where they meet, m: the middle of their nearest (or deepest) points.
     pub at: [f64; 3],
+}
+
+impl Collision {
+    /// The collision a sweep found during step `index`.
+    fn at(index: usize, step: &Step, (what, other, time, at): Hit) -> Collision {
+        Collision {
+            step: index,
+            task: step.task.unwrap_or(0),
+            op: step.op.unwrap_or(0),
+            what,
+            other,
+            time,
+            at,
+        }
+    }
 }
 
 /// The nearest two bodies came in one task (or the return home).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Nearest {
     pub task: Option<usize>,
-    /// Their distance, m (0 for allowed contacts, which are not counted).
+    /// Their distance, m (allowed contacts are not counted).
     pub distance: f64,
     pub what: String,
     pub other: String,
@@ -145,16 +161,8 @@ pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f
                 Some(&mut report.nearest),
             );
             start += segment.duration;
-            if let Some((what, other, time, at)) = hit {
-                report.collision = Some(Collision {
-                    step: index,
-                    task: step.task.unwrap_or(0),
-                    op: step.op.unwrap_or(0),
-                    what,
-                    other,
-                    time,
-                    at,
-                });
+            if let Some(hit) = hit {
+                report.collision = Some(Collision::at(index, step, hit));
                 return report;
             }
         }
@@ -187,18 +195,8 @@ pub fn first_touch_sampled(
                 }
                 let q = trajectory.positions(i, t.max(0.0));
                 let still = Sweep::Still(&q);
-                if let Some((what, other, _, at)) =
-                    c.sweep(step, segment.closed, &still, 0.0, start + t, None)
-                {
-                    return Some(Collision {
-                        step: index,
-                        task: step.task.unwrap_or(0),
-                        op: step.op.unwrap_or(0),
-                        what,
-                        other,
-                        time: start + t,
-                        at,
-                    });
+                if let Some(hit) = c.sweep(step, segment.closed, &still, 0.0, start + t, None) {
+                    return Some(Collision::at(index, step, hit));
                 }
                 k += 1;
             }
@@ -267,17 +265,7 @@ pub fn detour(
         let still = Sweep::Still(q);
         let hit = c
             .sweep(step, segment.closed, &still, margin, start + t, None)
-            .map(|(what, other, time, at)| {
-                Box::new(Collision {
-                    step: segment.step,
-                    task: step.task.unwrap_or(0),
-                    op: step.op.unwrap_or(0),
-                    what,
-                    other,
-                    time,
-                    at,
-                })
-            });
+            .map(|hit| Box::new(Collision::at(segment.step, step, hit)));
         NoDetour {
             why: no,
             blocked: hit,
@@ -490,12 +478,19 @@ impl<'a> Checker<'a> {
     ) -> Option<Hit> {
         let speeds = motion.speeds(self);
         let tool = self.tool_bodies(step, closed);
-        let movers: Vec<(&Body, Role)> = self
-            .links
+        // The carried part first, then the gripper, then the links: where
+        // several meet something at once, the one named is the one a
+        // programmer thinks of first.
+        let movers: Vec<(&Body, Role)> = tool
             .iter()
-            .zip(&self.ranks)
-            .map(|(b, &r)| (b, Role::Link(r)))
-            .chain(tool.iter().map(|(b, r)| (b, *r)))
+            .rev()
+            .map(|(b, r)| (b, *r))
+            .chain(
+                self.links
+                    .iter()
+                    .zip(&self.ranks)
+                    .map(|(b, &r)| (b, Role::Link(r))),
+            )
             .collect();
         let body_speeds: Vec<f64> = movers.iter().map(|(b, _)| b.speed(&speeds)).collect();
         let obstacles = self.obstacles();
