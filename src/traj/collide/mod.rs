@@ -833,8 +833,8 @@ mod tests {
     #[test]
     fn a_wrist_folded_onto_the_base_is_a_self_collision() {
         // The UR5e's upper arm straight up (shoulder −90°), the elbow folded
-        // 160° and wrist 2 at 180° turn the wrist back into the base's
-        // column.
+        // 160° and wrist 2 at 180° turn the wrist, and the gripper on it,
+        // back into the base's column.
         let (model, scene, trajectory) = example("ur5e-pendulum");
         let c = Checker::new(&model, &scene, &trajectory);
         let q = [0.0, -90.0f64, 160.0, 0.0, 180.0, 0.0].map(f64::to_radians);
@@ -847,7 +847,8 @@ mod tests {
             None,
         );
         let (what, other, _, _) = hit.expect("a self-collision");
-        assert_eq!((what.as_str(), other.as_str()), ("Arm/base", "Arm/wrist2"));
+        // The gripper on the wrist is the first body the check names.
+        assert_eq!((what.as_str(), other.as_str()), ("Grip/body", "Arm/base"));
         // At home the arm is clear of itself.
         let home = model.robot.home.clone();
         let free = c.sweep(
