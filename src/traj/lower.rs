@@ -325,7 +325,10 @@ pub fn cycle_bound(trajectory: &Trajectory, solved: usize) -> Option<(usize, Kin
 /// around it, where one was looked for.
 fn collision_error(trajectory: &Trajectory, hit: Collision, no_path: Option<NoPath>) -> KinError {
     let step = &trajectory.steps[hit.step];
+    let own = format!("{}/", trajectory.robot.name);
     let help = match no_path {
+        // The robot against itself: its joint values are to blame.
+        Some(NoPath::StartBlocked | NoPath::GoalBlocked) if hit.other.starts_with(&own) => "the robot folds into itself there; choose another `home`, or hold the arm to another `config`".into(),
         Some(NoPath::Budget { iterations, checks }) => format!(
             "no path around it was found in {iterations} tries ({checks} checks); add a `via` point around it, or change the order"
         ),

@@ -70,7 +70,11 @@ pub fn link_nodes(robot: &Robot) -> (Vec<LinkNode>, Vec<MeshNotDrawn>) {
         let name = if !names.is_empty() {
             format!("{}/{}", robot.name, names.join("+"))
         } else {
-            mesh = bar_mesh(robot, frame, radius);
+            // The bar's radius: the link's, where the maker's drawings give
+            // it (the collision checks use the same).
+            let link = frame.map_or(0, |i| i + 1);
+            let r = robot.link_radii.get(link).copied().unwrap_or(radius);
+            mesh = bar_mesh(robot, frame, r);
             match frame {
                 None => robot.name.clone(),
                 Some(i) => format!("{}/{}", robot.name, robot.joints[i].name),
@@ -196,8 +200,9 @@ fn mesh_file(path: &std::path::Path, budget: usize) -> Result<Mesh, (String, Str
     Ok(mesh)
 }
 
-/// The radius of the bars: 4 % of the arm's length (base to tool point,
-/// joint origin to joint origin), at least 10 mm.
+/// The radius of the bars where the robot gives none (the library's
+/// robots give theirs, `Robot::link_radii`): 4 % of the arm's length (base
+/// to tool point, joint origin to joint origin), at least 10 mm.
 pub fn bar_radius(robot: &Robot) -> f64 {
     let chain = &robot.chain;
     let length: f64 = chain
