@@ -8,6 +8,8 @@ use asmc::traj::collide;
 use asmc::traj::lower::Compiled;
 use proptest::prelude::*;
 
+mod common;
+
 fn file(path: &str) -> SourceFile {
     let full = format!("{}/{path}", env!("CARGO_MANIFEST_DIR"));
     SourceFile::new(path, std::fs::read_to_string(&full).expect("readable"))
@@ -21,15 +23,7 @@ fn compiled(source: &SourceFile) -> (asmc::sema::Model, asmc::geom::Scene, Compi
     (model, scene, compiled)
 }
 
-const EXAMPLES: [&str; 7] = [
-    "sample4",
-    "random8",
-    "best7",
-    "worst7",
-    "pendulum",
-    "ur5e-pendulum",
-    "scara-sample4",
-];
+use common::EXAMPLES;
 
 #[test]
 fn the_examples_compile_without_detours_and_touch_nothing_at_100_hz() {

@@ -8,6 +8,8 @@ use asmc::traj::profile::{Limits, min_time};
 use asmc::traj::{Motion, Trajectory};
 use proptest::prelude::*;
 
+mod common;
+
 fn source(name: &str) -> SourceFile {
     let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
     SourceFile::new(
@@ -26,15 +28,7 @@ fn compiled(name: &str) -> (Model, Trajectory) {
     }
 }
 
-const EXAMPLES: [&str; 7] = [
-    "sample4",
-    "random8",
-    "best7",
-    "worst7",
-    "pendulum",
-    "ur5e-pendulum",
-    "scara-sample4",
-];
+use common::EXAMPLES;
 
 #[test]
 fn no_sample_exceeds_a_limit() {

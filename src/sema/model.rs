@@ -199,6 +199,33 @@ pub struct Robot {
     pub span: Span,
 }
 
+impl Robot {
+    /// The radius of link `k` as a bar (0 the base's, `k` the link joint
+    /// `k − 1` moves): the maker's where given, else 4 % of the arm's
+    /// length (base to tool point, joint origin to joint origin), at least
+    /// 10 mm.
+    pub fn link_radius(&self, k: usize) -> f64 {
+        self.link_radii
+            .get(k)
+            .copied()
+            .unwrap_or_else(|| self.default_link_radius())
+    }
+
+    /// 4 % of the arm's length, at least 10 mm: the bars' radius where the
+    /// robot gives none.
+    pub fn default_link_radius(&self) -> f64 {
+        let chain = &self.chain;
+        let length: f64 = chain
+            .links
+            .iter()
+            .map(|l| l.origin.translation.vector.norm())
+            .sum::<f64>()
+            + chain.flange.translation.vector.norm()
+            + self.tool.translation.vector.norm();
+        (0.04 * length).max(0.01)
+    }
+}
+
 /// How a robot's inverse kinematics is solved.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum RobotKind {

@@ -14,7 +14,7 @@
 //! The clearance height is computed from the solids present at that moment
 //! (the table, the parts still in stock, the parts placed so far), so that a
 //! re-ordered program stays clear. Building the steps needs no kinematics:
-//! [`super::lower`] turns them into joint motion.
+//! [`super::lower()`] turns them into joint motion.
 
 use super::error::KinError;
 use crate::geom::Scene;

@@ -1,6 +1,19 @@
 //! Programs generated for the tests of more than one file.
 
+/// The shipped examples: the thesis' five and the two robot examples.
+#[allow(dead_code)]
+pub const EXAMPLES: [&str; 7] = [
+    "sample4",
+    "random8",
+    "best7",
+    "worst7",
+    "pendulum",
+    "ur5e-pendulum",
+    "scara-sample4",
+];
+
 /// A program of `n` free boxes in a ring on the table: n! sequences.
+#[allow(dead_code)]
 pub fn free_parts(n: usize) -> String {
     let mut parts = String::new();
     let mut stocks = String::new();

@@ -73,8 +73,7 @@ pub fn link_nodes(robot: &Robot) -> (Vec<LinkNode>, Vec<MeshNotDrawn>) {
             // The bar's radius: the link's, where the maker's drawings give
             // it (the collision checks use the same).
             let link = frame.map_or(0, |i| i + 1);
-            let r = robot.link_radii.get(link).copied().unwrap_or(radius);
-            mesh = bar_mesh(robot, frame, r);
+            mesh = bar_mesh(robot, frame, robot.link_radius(link));
             match frame {
                 None => robot.name.clone(),
                 Some(i) => format!("{}/{}", robot.name, robot.joints[i].name),
@@ -204,15 +203,7 @@ fn mesh_file(path: &std::path::Path, budget: usize) -> Result<Mesh, (String, Str
 /// robots give theirs, `Robot::link_radii`): 4 % of the arm's length (base
 /// to tool point, joint origin to joint origin), at least 10 mm.
 pub fn bar_radius(robot: &Robot) -> f64 {
-    let chain = &robot.chain;
-    let length: f64 = chain
-        .links
-        .iter()
-        .map(|l| l.origin.translation.vector.norm())
-        .sum::<f64>()
-        + chain.flange.translation.vector.norm()
-        + robot.tool.translation.vector.norm();
-    (0.04 * length).max(0.01)
+    robot.default_link_radius()
 }
 
 /// The bar of the base (a plinth and a rod to the first joint) or of joint

@@ -225,13 +225,7 @@ pub fn links(robot: &Robot, gripper: &GripperShape) -> (Vec<Body>, Vec<(String, 
             Err(why) => unread.push((m.link.clone(), why)),
         }
     }
-    let radius = |k: usize| {
-        robot
-            .link_radii
-            .get(k)
-            .copied()
-            .unwrap_or_else(|| default_radius(robot))
-    };
+    let radius = |k: usize| robot.link_radius(k);
     let mount_of = |i: Option<usize>| i.map_or(Mount::Base, Mount::Joint);
     let name_of = |k: usize| match k {
         0 => format!("{}/base", robot.name),
@@ -316,18 +310,6 @@ fn mount_the_gripper(robot: &Robot, gripper: &GripperShape, bodies: &mut Vec<Bod
         *to = top;
         last.reach = reach_of_bar(robot, &last.form);
     }
-}
-
-fn default_radius(robot: &Robot) -> f64 {
-    let chain = &robot.chain;
-    let length: f64 = chain
-        .links
-        .iter()
-        .map(|l| l.origin.translation.vector.norm())
-        .sum::<f64>()
-        + chain.flange.translation.vector.norm()
-        + robot.tool.translation.vector.norm();
-    (0.04 * length).max(0.01)
 }
 
 fn bar(
