@@ -52,6 +52,41 @@ pub const MAX_CYCLE: f64 = 86_400.0;
 
 /// Lower a checked program whose scene is built.
 pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
+    let l = lowered(model, scene);
+    match l.failure {
+        // The warnings met on the way are worth knowing too.
+        Some(e) => Err(l.warnings.into_iter().chain([e]).collect()),
+        None => Ok(Compiled {
+            trajectory: l.trajectory,
+            warnings: l.warnings,
+            detours: l.detours,
+            nearest: l.nearest,
+        }),
+    }
+}
+
+/// The trajectory of a program whose first failure is a collision, and the
+/// collision: what the pictures mark. `None` when the program compiles, or
+/// fails for another reason first.
+pub fn collided(model: &Model, scene: &Scene) -> Option<(Trajectory, Collision)> {
+    let l = lowered(model, scene);
+    match l.failure {
+        Some(KinError::Collision { hit, .. }) => Some((l.trajectory, hit)),
+        _ => None,
+    }
+}
+
+/// A program lowered as far as it goes: the trajectory, its first failure
+/// (in program order, whichever pass found it), and what came with it.
+struct Lowered {
+    trajectory: Trajectory,
+    failure: Option<KinError>,
+    warnings: Vec<KinError>,
+    detours: Vec<Detour>,
+    nearest: Vec<collide::Nearest>,
+}
+
+fn lowered(model: &Model, scene: &Scene) -> Lowered {
     let planned = steps::plan(model, scene);
     let solved = solve::solve(&model.robot, &planned.steps);
     let segments = time(&model.robot, &planned.steps, &solved.solutions);
@@ -79,39 +114,15 @@ pub fn lower(model: &Model, scene: &Scene) -> Result<Compiled, Vec<KinError>> {
     }
     let mut warnings = report.unchecked;
     warnings.extend(solved.warnings);
-    match failures.into_iter().min_by_key(|(at, _)| *at) {
-        // The warnings met on the way are worth knowing too.
-        Some((_, e)) => Err(warnings.into_iter().chain([e]).collect()),
-        None => Ok(Compiled {
-            trajectory,
-            warnings,
-            detours,
-            nearest: report.nearest,
-        }),
-    }
-}
-
-/// The trajectory of a program whose one failure is a collision, and the
-/// collision: what the pictures mark. `None` when the program compiles, or
-/// fails for another reason first.
-pub fn collided(model: &Model, scene: &Scene) -> Option<(Trajectory, Collision)> {
-    let planned = steps::plan(model, scene);
-    let solved = solve::solve(&model.robot, &planned.steps);
-    if planned.failure.is_some() || solved.failure.is_some() {
-        return None;
-    }
-    let segments = time(&model.robot, &planned.steps, &solved.solutions);
-    let mut trajectory = Trajectory {
-        robot: model.robot.clone(),
-        steps: planned.steps,
-        segments,
-    };
-    if cycle_bound(&trajectory, trajectory.steps.len()).is_some() {
-        return None;
-    }
-    match clear(model, scene, &mut trajectory).0.failure {
-        Some((_, KinError::Collision { hit, .. })) => Some((trajectory, hit)),
-        _ => None,
+    Lowered {
+        trajectory,
+        failure: failures
+            .into_iter()
+            .min_by_key(|(at, _)| *at)
+            .map(|(_, e)| e),
+        warnings,
+        detours,
+        nearest: report.nearest,
     }
 }
 
