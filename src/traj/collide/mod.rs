@@ -27,7 +27,7 @@ use crate::geom::Scene;
 use crate::sema::model::{GripperShape, Model};
 use bodies::{Body, Frames, Jaws, OPEN_GAP, Placed};
 use nalgebra::Vector3;
-use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::Isometry;
 use parry3d_f64::query;
 use parry3d_f64::shape::SharedShape;
@@ -493,14 +493,32 @@ impl<'a> Checker<'a> {
             )
             .collect();
         let body_speeds: Vec<f64> = movers.iter().map(|(b, _)| b.speed(&speeds)).collect();
-        let obstacles = self.obstacles();
+        let robot = &self.model.robot;
+        let duration = motion.duration();
+        // Broad phase: a body can get no farther from where it starts than
+        // its speed bound times the motion's duration; what stands beyond
+        // that (and the margin) from every body cannot be met.
+        let start_frames = Frames::new(robot, &motion.at(self, 0.0));
+        let start_boxes: Vec<Aabb> = movers
+            .iter()
+            .zip(&body_speeds)
+            .map(|((b, _), v)| {
+                b.placed(&start_frames)
+                    .aabb
+                    .loosened(v * duration + margin + TOUCH)
+            })
+            .collect();
+        let obstacles: Vec<(Obstacle, Placed)> = self
+            .obstacles()
+            .into_iter()
+            .filter(|(_, o)| start_boxes.iter().any(|b| b.intersects(&o.aabb)))
+            .collect();
         // The pairs of a moving body and an obstacle that are checked.
         let pairs: Vec<(usize, usize)> = (0..movers.len())
             .flat_map(|m| (0..obstacles.len()).map(move |o| (m, o)))
+            .filter(|&(m, o)| start_boxes[m].intersects(&obstacles[o].1.aabb))
             .filter(|&(m, o)| self.checked(step, movers[m].1, obstacles[o].0))
             .collect();
-        let robot = &self.model.robot;
-        let duration = motion.duration();
         let mut t = 0.0;
         for _ in 0..MAX_MEASUREMENTS {
             let q = motion.at(self, t);
