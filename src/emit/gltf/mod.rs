@@ -287,7 +287,7 @@ fn gripper(
         .iter()
         .map(|s| {
             let step = trajectory.step_at(s);
-            let jaws = collide::jaws(model, scene, step, s.closed);
+            let jaws = collide::jaws(model, scene, &shape, step, s.closed);
             let tool = *Frames::new(&model.robot, &s.positions).get(Mount::Tool);
             (tool, bodies::gripper_boxes(&shape, jaws))
         })

@@ -369,11 +369,17 @@ struct Checker<'a> {
     /// them apart.
     slides: Vec<bool>,
     unread: Vec<(String, String)>,
+    /// The gripper's shape, its body fitted to the parts.
+    gripper: GripperShape,
+    /// What stands now, placed: the table and the parts not carried (kept
+    /// as the parts move, not rebuilt for every sweep).
+    standing: Vec<(Obstacle, Placed)>,
 }
 
 impl<'a> Checker<'a> {
     fn new(model: &'a Model, scene: &'a Scene, trajectory: &'a Trajectory) -> Checker<'a> {
-        let (links, unread) = bodies::links(&model.robot, &gripper_shape(model, scene));
+        let gripper = gripper_shape(model, scene);
+        let (links, unread) = bodies::links(&model.robot, &gripper);
         let mut distinct: Vec<usize> = links.iter().map(|b| b.link).collect();
         distinct.sort_unstable();
         distinct.dedup();
@@ -385,7 +391,7 @@ impl<'a> Checker<'a> {
         for (b, &r) in links.iter().zip(&ranks) {
             slides[r] = b.slide;
         }
-        Checker {
+        let mut c = Checker {
             model,
             scene,
             trajectory,
@@ -401,16 +407,22 @@ impl<'a> Checker<'a> {
             unread,
             links,
             ranks,
-        }
+            gripper,
+            standing: Vec::new(),
+        };
+        c.standing = c.obstacles();
+        c
     }
 
     /// The parts where a step leaves them.
     fn apply(&mut self, step: &Step) {
-        match step.gripper {
-            Some(GripperEvent::Close(part)) => self.state[part.0] = State::Carried,
-            Some(GripperEvent::Open(part)) => self.state[part.0] = State::Placed,
-            None => {}
-        }
+        let (part, state) = match step.gripper {
+            Some(GripperEvent::Close(part)) => (part, State::Carried),
+            Some(GripperEvent::Open(part)) => (part, State::Placed),
+            None => return,
+        };
+        self.state[part.0] = state;
+        self.standing = self.obstacles();
     }
 
     /// The pose of part `p` where it is (not while carried).
@@ -436,8 +448,8 @@ impl<'a> Checker<'a> {
     /// The gripper (its jaws `closed` or open) and the carried part in a step.
     fn tool_bodies(&self, step: &Step, closed: bool) -> Vec<(Body, Role)> {
         let robot = &self.model.robot;
-        let shape = &gripper_shape(self.model, self.scene);
-        let jaws = jaws(self.model, self.scene, step, closed);
+        let shape = &self.gripper;
+        let jaws = jaws(self.model, self.scene, shape, step, closed);
         // The gripper is bolted to the last link: it counts as that link.
         let link = self.links.iter().map(|b| b.link).max().unwrap_or(0);
         let mut out: Vec<(Body, Role)> =
@@ -508,9 +520,9 @@ impl<'a> Checker<'a> {
                     .loosened(v * duration + margin + TOUCH)
             })
             .collect();
-        let obstacles: Vec<(Obstacle, Placed)> = self
-            .obstacles()
-            .into_iter()
+        let obstacles: Vec<&(Obstacle, Placed)> = self
+            .standing
+            .iter()
             .filter(|(_, o)| start_boxes.iter().any(|b| b.intersects(&o.aabb)))
             .collect();
         // The pairs of a moving body and an obstacle that are checked.
@@ -726,8 +738,7 @@ fn task_part(model: &Model, step: &Step) -> Option<usize> {
 /// How the gripper's jaws stand in a step: closed on the task's part, or
 /// open a little wider ([`OPEN_GAP`] each side, at most the opening), across
 /// its narrower side; the fingertips reach at most half its height down.
-pub fn jaws(model: &Model, scene: &Scene, step: &Step, closed: bool) -> Jaws {
-    let shape = &gripper_shape(model, scene);
+pub fn jaws(model: &Model, scene: &Scene, shape: &GripperShape, step: &Step, closed: bool) -> Jaws {
     let opening = model.gripper.opening.1;
     match task_part(model, step) {
         None => Jaws {

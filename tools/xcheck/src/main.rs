@@ -45,7 +45,7 @@ fn main() {
         for s in samples.iter().step_by(3) {
             let step = t.step_at(s);
             let frames = bodies::Frames::new(&model.robot, &s.positions);
-            let jaws = collide::jaws(&model, &scene, step, s.closed);
+            let jaws = collide::jaws(&model, &scene, &shape, step, s.closed);
             let grip = bodies::gripper(&model.robot, "Grip", &shape, jaws, 0);
             // Movers: links and gripper boxes.
             let mut movers = Vec::new();
