@@ -21,7 +21,8 @@ use super::steps::{self, PathKind, Step};
 use super::{Leg, Line, Motion, Segment, Trajectory, joint_limits, joint_motion};
 use crate::base::{self, JointKind};
 use crate::geom::Scene;
-use crate::sema::model::{Model, Robot};
+use crate::kin::ToolPose;
+use crate::sema::model::{Model, Robot, Task};
 
 /// The compiled program, and the warnings met on the way.
 pub struct Compiled {
@@ -86,34 +87,64 @@ struct Lowered {
     nearest: Vec<collide::Nearest>,
 }
 
+/// The program lowered one task at a time, each from where the one before
+/// leaves the cell ([`Lowering::task`]), then home; the pieces joined.
 fn lowered(model: &Model, scene: &Scene) -> Lowered {
-    let planned = steps::plan(model, scene);
-    let solved = solve::solve(&model.robot, &planned.steps);
-    let segments = time(&model.robot, &planned.steps, &solved.solutions);
+    let lowering = Lowering::new(model, scene);
+    let mut cell = Cell::start(model);
     let mut trajectory = Trajectory {
-        robot: model.robot.clone(),
-        steps: planned.steps,
-        segments,
+        robot: lowering.robot.clone(),
+        steps: Vec::new(),
+        segments: Vec::new(),
     };
-    // The failures, each where it happens: (step index, and at one index a
-    // cycle passed at the end of the operation before comes first).
-    let solved_steps = solved.solutions.len();
+    let mut warnings: Vec<KinError> = lowering.unchecked();
+    let (mut detours, mut nearest) = (Vec::new(), Vec::new());
+    // The first failure, at its step, and the steps solved before it.
+    let mut failure = None;
+    let mut solved = 0;
+    let tasks = &model.program.tasks;
+    for t in 0..=tasks.len() {
+        // After a collision the rest is still solved and timed (its
+        // warnings are worth knowing, the pictures show it), not checked.
+        let check = failure.is_none();
+        let piece = match tasks.get(t) {
+            Some(task) => lowering.task(&cell, t, task, check),
+            None => lowering.home(&cell, check),
+        };
+        let (steps, time) = (trajectory.steps.len(), trajectory.duration());
+        solved = steps + piece.solved;
+        warnings.extend(piece.warnings);
+        nearest.extend(piece.nearest);
+        detours.extend(piece.detours.into_iter().map(|mut d| {
+            d.step += steps;
+            d.hit.step += steps;
+            d.hit.time += time;
+            d
+        }));
+        trajectory.steps.extend(piece.steps);
+        trajectory
+            .segments
+            .extend(piece.segments.into_iter().map(|mut s| {
+                s.step += steps;
+                s
+            }));
+        if let Some((at, f)) = piece.failure {
+            let stops = matches!(f, Failed::Kin(_));
+            let e = f.into_error(&trajectory, steps, time);
+            failure = failure.or(Some((steps + at, e)));
+            if stops {
+                break;
+            }
+        }
+        cell = piece.end;
+    }
     let mut failures: Vec<((usize, u8), KinError)> = Vec::new();
-    if let Some(e) = planned.failure {
-        failures.push(((trajectory.steps.len(), 1), e));
+    if let Some((at, e)) = failure {
+        failures.push(((at, 1), e));
     }
-    if let Some(e) = solved.failure {
-        failures.push(((solved_steps, 1), e));
-    }
-    if let Some((at, e)) = cycle_bound(&trajectory, solved_steps) {
+    if let Some((at, e)) = cycle_bound(&trajectory, solved) {
         failures.push(((at, 0), e));
     }
-    let (report, detours) = clear(model, scene, &mut trajectory);
-    if let Some(e) = report.failure {
-        failures.push(((e.0, 1), e.1));
-    }
-    let mut warnings = report.unchecked;
-    warnings.extend(solved.warnings);
     Lowered {
         trajectory,
         failure: failures
@@ -122,96 +153,265 @@ fn lowered(model: &Model, scene: &Scene) -> Lowered {
             .map(|(_, e)| e),
         warnings,
         detours,
-        nearest: report.nearest,
+        nearest,
     }
 }
 
-/// What the collision pass leaves: the first collision no path was found
-/// around (its step and diagnostic), the nearest approach per task, and the
-/// link meshes it could not check (W0313).
-struct Cleared {
-    failure: Option<(usize, KinError)>,
-    nearest: Vec<collide::Nearest>,
-    unchecked: Vec<KinError>,
+/// Where the cell is when a task starts: the parts placed (the others in
+/// stock), the joint values and the tool pose the task before left, and
+/// that task. What a task's motion depends on: a task lowered from equal
+/// cells moves the same.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cell {
+    pub placed: Vec<bool>,
+    pub q: Vec<f64>,
+    pub tool: ToolPose,
+    pub last: Option<usize>,
 }
 
-/// Check the trajectory for collisions; where a joint move collides, plan a
-/// path around and check again, until the trajectory is clear or a
-/// collision has no way around (a straight line, or none found within the
-/// planner's budget).
-fn clear(model: &Model, scene: &Scene, trajectory: &mut Trajectory) -> (Cleared, Vec<Detour>) {
-    let mut detours: Vec<Detour> = Vec::new();
-    loop {
-        let report = collide::check(model, scene, trajectory, model.clearance);
-        let unchecked = report
+impl Cell {
+    /// The cell a program starts in: every part in stock, the robot at home.
+    pub fn start(model: &Model) -> Cell {
+        Cell {
+            placed: vec![false; model.parts.len()],
+            q: model.robot.home.clone(),
+            tool: crate::kin::tool_pose(&model.robot, &model.robot.home),
+            last: None,
+        }
+    }
+}
+
+/// The lowering of a program's tasks one at a time, in any order: what
+/// every task shares (the bodies the collision checks use) built once.
+pub struct Lowering<'a> {
+    model: &'a Model,
+    scene: &'a Scene,
+    world: collide::World<'a>,
+    robot: std::sync::Arc<Robot>,
+}
+
+/// One task lowered from a cell (or the return home): its steps, their
+/// segments (the steps numbered from 0, the times from the task's start),
+/// and the cell it leaves, or its first failure.
+pub struct Piece {
+    pub steps: Vec<Step>,
+    pub segments: Vec<Segment>,
+    /// How many of the steps have joint values.
+    pub solved: usize,
+    /// The first failure (in step order, whichever pass found it), at its step.
+    pub failure: Option<(usize, Failed)>,
+    pub warnings: Vec<KinError>,
+    pub detours: Vec<Detour>,
+    pub nearest: Vec<collide::Nearest>,
+    /// Where the task leaves the cell (as far as it goes, after a failure).
+    pub end: Cell,
+    /// The time the task takes, s.
+    pub duration: f64,
+}
+
+/// Why a piece fails.
+pub enum Failed {
+    /// A step cannot be done (no solution, a part too wide, …).
+    Kin(KinError),
+    /// Something meets something, and no path was found around it (why, where looked for).
+    Collision(Collision, Option<NoPath>),
+}
+
+impl Failed {
+    /// The diagnostic, in a trajectory where the piece's steps start at
+    /// `steps` and its time at `time`.
+    pub fn into_error(self, trajectory: &Trajectory, steps: usize, time: f64) -> KinError {
+        match self {
+            Failed::Kin(e) => e,
+            Failed::Collision(mut hit, why) => {
+                hit.step += steps;
+                hit.time += time;
+                collision_error(trajectory, hit, why)
+            }
+        }
+    }
+}
+
+impl<'a> Lowering<'a> {
+    pub fn new(model: &'a Model, scene: &'a Scene) -> Lowering<'a> {
+        Lowering {
+            model,
+            scene,
+            world: collide::World::new(model, scene),
+            robot: std::sync::Arc::new(model.robot.clone()),
+        }
+    }
+
+    /// The links whose collision mesh could not be read (W0313).
+    pub fn unchecked(&self) -> Vec<KinError> {
+        self.world
             .unread
             .iter()
             .map(|(link, why)| KinError::MeshNotChecked {
                 link: link.clone(),
                 why: why.clone(),
-                span: model.robot.span,
+                span: self.model.robot.span,
             })
-            .collect();
-        let Some(hit) = report.collision else {
-            let cleared = Cleared {
+            .collect()
+    }
+
+    /// Task `t` of the program (`task`: its own, or one with operations
+    /// left out) lowered from `cell`; its collisions are looked for if `check`.
+    pub fn task(&self, cell: &Cell, t: usize, task: &Task, check: bool) -> Piece {
+        let (steps, tool) = steps::task(self.model, self.scene, &cell.placed, cell.tool, t, task);
+        let mut end = cell.clone();
+        end.placed[task.part.0] = true;
+        end.tool = tool;
+        end.last = Some(t);
+        self.piece(cell, steps, end, check)
+    }
+
+    /// The return home from `cell`.
+    pub fn home(&self, cell: &Cell, check: bool) -> Piece {
+        let steps = steps::Steps {
+            steps: vec![steps::home(self.model)],
+            failure: None,
+        };
+        let mut end = cell.clone();
+        end.tool = crate::kin::tool_pose(&self.model.robot, &self.model.robot.home);
+        self.piece(cell, steps, end, check)
+    }
+
+    /// The passes over a piece's steps: solve, time, clear (if `check`).
+    fn piece(&self, cell: &Cell, planned: steps::Steps, mut end: Cell, check: bool) -> Piece {
+        let robot = &self.model.robot;
+        let solved = solve::solve_from(robot, &planned.steps, &cell.q);
+        let segments = time_from(robot, &planned.steps, &solved.solutions, &cell.q);
+        let mut trajectory = Trajectory {
+            robot: self.robot.clone(),
+            steps: planned.steps,
+            segments,
+        };
+        let n = solved.solutions.len();
+        let mut failures: Vec<((usize, u8), Failed)> = Vec::new();
+        if let Some(e) = planned.failure {
+            failures.push(((trajectory.steps.len(), 1), Failed::Kin(e)));
+        }
+        if let Some(e) = solved.failure {
+            failures.push(((n, 1), Failed::Kin(e)));
+        }
+        let start = collide::Start {
+            placed: cell.placed.clone(),
+            last: cell.last,
+        };
+        let (cleared, detours) = if check {
+            self.clear(&mut trajectory, &start)
+        } else {
+            let unchecked = Cleared {
                 failure: None,
-                nearest: report.nearest,
-                unchecked,
+                nearest: Vec::new(),
             };
-            return (cleared, detours);
+            (unchecked, Vec::new())
         };
-        let step = &trajectory.steps[hit.step];
-        let index = trajectory.segments.iter().position(|s| s.step == hit.step);
-        let plannable = matches!(step.path, PathKind::Joint | PathKind::Home)
-            && !detours.iter().any(|d| d.step == hit.step);
-        let outcome = match index {
-            Some(i) if plannable => {
-                Some(collide::detour(model, scene, trajectory, i, model.clearance).map(|w| (i, w)))
-            }
-            _ => None,
-        };
-        match outcome {
-            Some(Ok((i, waypoints))) => {
-                let limits = joint_limits(&model.robot, 1.0);
-                let legs: Vec<Leg> = waypoints
-                    .windows(2)
-                    .map(|w| Leg::new(&w[0], &w[1], &limits))
-                    .collect();
-                let segment = &mut trajectory.segments[i];
-                let default_duration = segment.duration;
-                segment.duration = legs.iter().map(|l| l.profile.duration()).sum();
-                segment.motion = Motion::Planned(legs);
-                detours.push(Detour {
-                    step: hit.step,
-                    duration: segment.duration,
-                    default_duration,
-                    hit,
-                    waypoints,
-                });
-            }
-            found => {
-                let (why, hit) = match found {
-                    Some(Err(no)) => (Some(no.why), no.blocked.map_or(hit, |e| *e)),
-                    _ => (None, hit),
-                };
-                let at = hit.step;
+        if let Some((at, f)) = cleared.failure {
+            failures.push(((at, 1), f));
+        }
+        let failure = failures
+            .into_iter()
+            .min_by_key(|(at, _)| *at)
+            .map(|((at, _), f)| (at, f));
+        if let Some(s) = trajectory.segments.last() {
+            end.q.clone_from(&s.to);
+        }
+        Piece {
+            duration: trajectory.duration(),
+            solved: n,
+            failure,
+            warnings: solved.warnings,
+            detours,
+            nearest: cleared.nearest,
+            end,
+            steps: trajectory.steps,
+            segments: trajectory.segments,
+        }
+    }
+
+    /// Check the trajectory for collisions; where a joint move collides,
+    /// plan a path around and check again, until the trajectory is clear or
+    /// a collision has no way around (a straight line, or none found within
+    /// the planner's budget).
+    fn clear(&self, trajectory: &mut Trajectory, start: &collide::Start) -> (Cleared, Vec<Detour>) {
+        let model = self.model;
+        let mut detours: Vec<Detour> = Vec::new();
+        loop {
+            let report = self.world.check(trajectory, model.clearance, start);
+            let Some(hit) = report.collision else {
                 let cleared = Cleared {
-                    failure: Some((at, collision_error(trajectory, hit, why))),
+                    failure: None,
                     nearest: report.nearest,
-                    unchecked,
                 };
                 return (cleared, detours);
+            };
+            let step = &trajectory.steps[hit.step];
+            let index = trajectory.segments.iter().position(|s| s.step == hit.step);
+            let plannable = matches!(step.path, PathKind::Joint | PathKind::Home)
+                && !detours.iter().any(|d| d.step == hit.step);
+            let outcome = match index {
+                Some(i) if plannable => Some(
+                    self.world
+                        .detour(trajectory, i, model.clearance, start)
+                        .map(|w| (i, w)),
+                ),
+                _ => None,
+            };
+            match outcome {
+                Some(Ok((i, waypoints))) => {
+                    let limits = joint_limits(&model.robot, 1.0);
+                    let legs: Vec<Leg> = waypoints
+                        .windows(2)
+                        .map(|w| Leg::new(&w[0], &w[1], &limits))
+                        .collect();
+                    let segment = &mut trajectory.segments[i];
+                    let default_duration = segment.duration;
+                    segment.duration = legs.iter().map(|l| l.profile.duration()).sum();
+                    segment.motion = Motion::Planned(legs);
+                    detours.push(Detour {
+                        step: hit.step,
+                        duration: segment.duration,
+                        default_duration,
+                        hit,
+                        waypoints,
+                    });
+                }
+                found => {
+                    let (why, hit) = match found {
+                        Some(Err(no)) => (Some(no.why), no.blocked.map_or(hit, |e| *e)),
+                        _ => (None, hit),
+                    };
+                    let cleared = Cleared {
+                        failure: Some((hit.step, Failed::Collision(hit, why))),
+                        nearest: report.nearest,
+                    };
+                    return (cleared, detours);
+                }
             }
         }
     }
+}
+
+/// What the collision pass leaves: the first collision no path was found
+/// around (at its step), and the nearest approach per task.
+struct Cleared {
+    failure: Option<(usize, Failed)>,
+    nearest: Vec<collide::Nearest>,
 }
 
 /// The segments of the solved steps: joint moves and dwells time-optimal
 /// under the joints' limits, straight lines as fast as the joints allow along
 /// them. A line of no length is no segment.
 pub fn time(robot: &Robot, steps: &[Step], solutions: &[Solution]) -> Vec<Segment> {
+    time_from(robot, steps, solutions, &robot.home)
+}
+
+/// The segments of steps solved from the joint values `q`.
+pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64]) -> Vec<Segment> {
     let limits = joint_limits(robot, 1.0);
-    let mut q = robot.home.clone();
+    let mut q = q.to_vec();
     let mut segments = Vec::with_capacity(solutions.len());
     for (index, (step, solution)) in steps.iter().zip(solutions).enumerate() {
         let closed = step.carried.is_some();

@@ -143,7 +143,8 @@ pub struct Segment {
 /// (a step of no motion has none).
 #[derive(Clone, Debug)]
 pub struct Trajectory {
-    pub robot: Robot,
+    /// Shared: the lowering of a program's tasks one at a time makes many.
+    pub robot: std::sync::Arc<Robot>,
     pub steps: Vec<steps::Step>,
     pub segments: Vec<Segment>,
 }

@@ -45,9 +45,14 @@ pub const MAX_NODE_STEP: f64 = 0.05;
 
 /// Solve every step from the robot's home joint values.
 pub fn solve(robot: &Robot, steps: &[Step]) -> Solved {
+    solve_from(robot, steps, &robot.home)
+}
+
+/// Solve every step from the joint values `q`.
+pub fn solve_from(robot: &Robot, steps: &[Step], q: &[f64]) -> Solved {
     let mut s = Solver {
         robot,
-        q: robot.home.clone(),
+        q: q.to_vec(),
         warnings: Vec::new(),
         warned_at: None,
     };

@@ -135,47 +135,65 @@ pub struct Steps {
 
 /// The steps of a checked program whose scene is built.
 pub fn plan(model: &Model, scene: &Scene) -> Steps {
-    let stock_top: Vec<Option<f64>> = scene
-        .shapes
-        .iter()
-        .zip(&model.parts)
-        .map(|(s, p)| s.local.bounds().map(|b| b.max[2] + p.stock.position[2]))
-        .collect();
-    let mut b = Builder {
-        model,
-        scene,
-        top: Tops::new(&stock_top),
-        tool: kin::tool_pose(&model.robot, &model.robot.home),
-        carried: None,
-        steps: Vec::new(),
+    let mut steps = Vec::new();
+    let mut placed = vec![false; model.parts.len()];
+    let mut tool = kin::tool_pose(&model.robot, &model.robot.home);
+    for (t, task) in model.program.tasks.iter().enumerate() {
+        let mut b = Builder::new(model, scene, &placed, tool);
+        let done = b.task(t, task);
+        tool = b.tool;
+        steps.append(&mut b.steps);
+        if let Err(failure) = done {
+            return Steps {
+                steps,
+                failure: Some(*failure),
+            };
+        }
+        placed[task.part.0] = true;
+    }
+    steps.push(home(model));
+    Steps {
+        steps,
+        failure: None,
+    }
+}
+
+/// The steps of task `t` (its index in the program), `task` (the program's,
+/// or one with operations left out), where the parts `placed` are placed,
+/// the others in stock, and the tool is at `tool`: the steps up to the first
+/// operation that cannot be done, and where they leave the tool.
+pub fn task(
+    model: &Model,
+    scene: &Scene,
+    placed: &[bool],
+    tool: ToolPose,
+    t: usize,
+    task: &Task,
+) -> (Steps, ToolPose) {
+    let mut b = Builder::new(model, scene, placed, tool);
+    let failure = b.task(t, task).err().map(|e| *e);
+    (
+        Steps {
+            steps: b.steps,
+            failure,
+        },
+        b.tool,
+    )
+}
+
+/// The return home.
+pub fn home(model: &Model) -> Step {
+    Step {
         task: None,
         op: None,
         span: model.program.span,
-        task_label: String::new(),
-    };
-    for (t, task) in model.program.tasks.iter().enumerate() {
-        b.task = Some(t);
-        b.task_label = task.label.clone();
-        for (o, op) in task.ops.iter().enumerate() {
-            b.op = Some(o);
-            b.span = op.span;
-            if let Err(failure) = b.operation(task, &op.kind) {
-                return Steps {
-                    steps: b.steps,
-                    failure: Some(*failure),
-                };
-            }
-        }
-    }
-    b.task = None;
-    b.op = None;
-    b.span = model.program.span;
-    b.task_label = "home".into();
-    let home = kin::tool_pose(&model.robot, &model.robot.home);
-    b.push(StepKind::Home, home, PathKind::Home, "return home".into());
-    Steps {
-        steps: b.steps,
-        failure: None,
+        kind: StepKind::Home,
+        target: kin::tool_pose(&model.robot, &model.robot.home).frame(),
+        path: PathKind::Home,
+        carried: None,
+        gripper: None,
+        task_label: "home".into(),
+        label: "return home".into(),
     }
 }
 
@@ -196,7 +214,49 @@ struct Builder<'a> {
     task_label: String,
 }
 
-impl Builder<'_> {
+impl<'a> Builder<'a> {
+    /// A builder where the parts `placed` are placed, the others in stock,
+    /// and the tool is at `tool`.
+    fn new(model: &'a Model, scene: &'a Scene, placed: &[bool], tool: ToolPose) -> Builder<'a> {
+        let tops: Vec<Option<f64>> = scene
+            .shapes
+            .iter()
+            .zip(&model.parts)
+            .enumerate()
+            .map(|(p, (s, part))| {
+                if placed[p] {
+                    scene.parts[p].bounds().map(|b| b.max[2])
+                } else {
+                    s.local.bounds().map(|b| b.max[2] + part.stock.position[2])
+                }
+            })
+            .collect();
+        Builder {
+            model,
+            scene,
+            top: Tops::new(&tops),
+            tool,
+            carried: None,
+            steps: Vec::new(),
+            task: None,
+            op: None,
+            span: model.program.span,
+            task_label: String::new(),
+        }
+    }
+
+    /// The steps of task `t`, up to its first operation that cannot be done.
+    fn task(&mut self, t: usize, task: &Task) -> Result<(), Box<KinError>> {
+        self.task = Some(t);
+        self.task_label = task.label.clone();
+        for (o, op) in task.ops.iter().enumerate() {
+            self.op = Some(o);
+            self.span = op.span;
+            self.operation(task, &op.kind)?;
+        }
+        Ok(())
+    }
+
     fn name(&self, part: usize) -> &str {
         &self.model.parts[part].name
     }

@@ -203,7 +203,7 @@ fn the_mean_acceleration_from_positions_is_bounded_for_uneven_spacing() {
 #[test]
 fn a_jerk_above_jmax_is_refused_for_a_joint_that_has_one() {
     let mut trajectory = sample4().1;
-    trajectory.robot.joints[0].jmax = Some(10.0);
+    std::sync::Arc::make_mut(&mut trajectory.robot).joints[0].jmax = Some(10.0);
     let times = [0.0, 0.01, 0.02, 0.03, 0.0300001];
     // q''' = jmax exactly passes, at even and uneven spacing.
     check_positions(&trajectory, &times, |t| 10.0 * t.powi(3) / 6.0).expect("q''' = jmax passes");
@@ -226,7 +226,7 @@ fn a_jerk_above_jmax_is_refused_for_a_joint_that_has_one() {
         other => panic!("not a jerk: {other:?}"),
     }
     // Without a jmax, the same motion passes.
-    trajectory.robot.joints[0].jmax = None;
+    std::sync::Arc::make_mut(&mut trajectory.robot).joints[0].jmax = None;
     check_positions(&trajectory, &times, |t| 20.0 * t.powi(3) / 6.0).expect("no jmax, no check");
 }
 

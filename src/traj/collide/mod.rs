@@ -120,7 +120,7 @@ impl Sweep<'_> {
         }
     }
 
-    fn at(&self, checker: &Checker, t: f64) -> Vec<f64> {
+    fn at(&self, checker: &Checker<'_, '_>, t: f64) -> Vec<f64> {
         match self {
             Sweep::Segment(i, _) => checker.trajectory.positions(*i, t),
             Sweep::Straight(a, b) => a.iter().zip(*b).map(|(a, b)| a + t * (b - a)).collect(),
@@ -128,7 +128,7 @@ impl Sweep<'_> {
         }
     }
 
-    fn speeds(&self, checker: &Checker) -> Vec<f64> {
+    fn speeds(&self, checker: &Checker<'_, '_>) -> Vec<f64> {
         match self {
             Sweep::Segment(_, s) => checker.speeds(s),
             Sweep::Straight(a, b) => a.iter().zip(*b).map(|(a, b)| (b - a).abs()).collect(),
@@ -141,34 +141,7 @@ impl Sweep<'_> {
 /// `clearance` is the distance kept in free motion (approach, via,
 /// transfer, rotate, home).
 pub fn check(model: &Model, scene: &Scene, trajectory: &Trajectory, clearance: f64) -> Report {
-    let mut c = Checker::new(model, scene, trajectory);
-    let mut report = Report {
-        unread: std::mem::take(&mut c.unread),
-        ..Report::default()
-    };
-    let mut segments = trajectory.segments.iter().enumerate().peekable();
-    let mut start = 0.0;
-    for (index, step) in trajectory.steps.iter().enumerate() {
-        while let Some((i, segment)) = segments.next_if(|(_, s)| s.step == index) {
-            let margin = if free_motion(step) { clearance } else { 0.0 };
-            let motion = Sweep::Segment(i, segment);
-            let hit = c.sweep(
-                step,
-                segment.closed,
-                &motion,
-                margin,
-                start,
-                Some(&mut report.nearest),
-            );
-            start += segment.duration;
-            if let Some(hit) = hit {
-                report.collision = Some(Collision::at(index, step, hit));
-                return report;
-            }
-        }
-        c.apply(step);
-    }
-    report
+    World::new(model, scene).check(trajectory, clearance, &Start::program(model))
 }
 
 /// A second look, by samples alone: every `1 / rate` s of the trajectory,
@@ -181,7 +154,8 @@ pub fn first_touch_sampled(
     trajectory: &Trajectory,
     rate: f64,
 ) -> Option<Collision> {
-    let mut c = Checker::new(model, scene, trajectory);
+    let world = World::new(model, scene);
+    let mut c = Checker::new(&world, trajectory, &Start::program(model));
     let mut segments = trajectory.segments.iter().enumerate().peekable();
     let mut start = 0.0;
     let step_time = 1.0 / rate;
@@ -217,7 +191,7 @@ pub const BUDGET: rrt::Budget = rrt::Budget {
 
 /// A path around what the joint move of segment `index` meets, from its
 /// start to its end: the waypoints (both ends included), or why none was
-/// found within [`BUDGET`]. Deterministic: the seed is the segment's index.
+/// found within [`BUDGET`]. Deterministic: the seed is the move's ends'.
 pub fn detour(
     model: &Model,
     scene: &Scene,
@@ -225,51 +199,17 @@ pub fn detour(
     index: usize,
     clearance: f64,
 ) -> Result<Vec<Vec<f64>>, NoDetour> {
-    let mut c = Checker::new(model, scene, trajectory);
-    let segment = &trajectory.segments[index];
-    for step in &trajectory.steps[..segment.step] {
-        c.apply(step);
-    }
-    let step = &trajectory.steps[segment.step];
-    let margin = if free_motion(step) { clearance } else { 0.0 };
-    let mut space = Space {
-        checker: &c,
-        step,
-        closed: segment.closed,
-        margin,
-    };
-    rrt::plan(
-        &mut space,
-        &segment.from,
-        &segment.to,
-        &BUDGET,
-        index as u64,
-    )
-    .map(|p| p.waypoints)
-    .map_err(|no| {
-        // Where an end is blocked, what blocks it is the collision to name.
-        let (q, t) = match no {
-            rrt::NoPath::StartBlocked => (&segment.from, 0.0),
-            rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
-            _ => {
-                return NoDetour {
-                    why: no,
-                    blocked: None,
-                };
-            }
-        };
-        let start: f64 = trajectory.segments[..index]
+    World::new(model, scene).detour(trajectory, index, clearance, &Start::program(model))
+}
+
+/// The planner's seed for a move: from its ends alone, so that the same move
+/// is planned the same way wherever it comes in a program (FNV-1a of their bits).
+fn seed(from: &[f64], to: &[f64]) -> u64 {
+    from.iter().chain(to).fold(0xcbf2_9ce4_8422_2325, |h, x| {
+        x.to_bits()
+            .to_le_bytes()
             .iter()
-            .map(|s| s.duration)
-            .sum();
-        let still = Sweep::Still(q);
-        let hit = c
-            .sweep(step, segment.closed, &still, margin, start + t, None)
-            .map(|hit| Box::new(Collision::at(segment.step, step, hit)));
-        NoDetour {
-            why: no,
-            blocked: hit,
-        }
+            .fold(h, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
     })
 }
 
@@ -283,7 +223,7 @@ pub struct NoDetour {
 
 /// The robot's joint space as the planner sees it during one step.
 struct Space<'a, 'b> {
-    checker: &'b Checker<'a>,
+    checker: &'b Checker<'b, 'a>,
     step: &'b Step,
     closed: bool,
     margin: f64,
@@ -349,14 +289,14 @@ enum Role {
     Carried,
 }
 
-struct Checker<'a> {
+/// What every check of one program shares, built once: the shapes of the
+/// table and the parts, the robot's link bodies, the gripper's shape.
+pub struct World<'a> {
     model: &'a Model,
     scene: &'a Scene,
-    trajectory: &'a Trajectory,
     table: Option<shapes::Solid>,
     /// Each part in its own frame.
     parts: Vec<Option<shapes::Solid>>,
-    state: Vec<State>,
     /// The robot's links, and their ranks (in the order of the links that
     /// have bodies: consecutive ranks are neighbours).
     links: Vec<Body>,
@@ -368,16 +308,14 @@ struct Checker<'a> {
     /// its arm, at a2 = 0 at its column), and the robot's own design keeps
     /// them apart.
     slides: Vec<bool>,
-    unread: Vec<(String, String)>,
+    /// The links whose collision mesh could not be read, and why.
+    pub unread: Vec<(String, String)>,
     /// The gripper's shape, its body fitted to the parts.
     gripper: GripperShape,
-    /// What stands now, placed: the table and the parts not carried (kept
-    /// as the parts move, not rebuilt for every sweep).
-    standing: Vec<(Obstacle, Placed)>,
 }
 
-impl<'a> Checker<'a> {
-    fn new(model: &'a Model, scene: &'a Scene, trajectory: &'a Trajectory) -> Checker<'a> {
+impl<'a> World<'a> {
+    pub fn new(model: &'a Model, scene: &'a Scene) -> World<'a> {
         let gripper = gripper_shape(model, scene);
         let (links, unread) = bodies::links(&model.robot, &gripper);
         let mut distinct: Vec<usize> = links.iter().map(|b| b.link).collect();
@@ -391,23 +329,164 @@ impl<'a> Checker<'a> {
         for (b, &r) in links.iter().zip(&ranks) {
             slides[r] = b.slide;
         }
-        let mut c = Checker {
+        World {
             model,
             scene,
-            trajectory,
             table: shapes::solid(&scene.table),
             parts: scene
                 .shapes
                 .iter()
                 .map(|s| shapes::solid(&s.local))
                 .collect(),
-            state: vec![State::InStock; model.parts.len()],
             last_rank: distinct.len().saturating_sub(1),
             slides,
             unread,
             links,
             ranks,
             gripper,
+        }
+    }
+
+    /// Check `trajectory` (a whole program, or the steps of some tasks of
+    /// it) from where `start` leaves the parts; see [`check`].
+    pub fn check(&self, trajectory: &Trajectory, clearance: f64, start: &Start) -> Report {
+        let mut c = Checker::new(self, trajectory, start);
+        let mut report = Report {
+            unread: self.unread.clone(),
+            ..Report::default()
+        };
+        let mut segments = trajectory.segments.iter().enumerate().peekable();
+        let mut time = 0.0;
+        for (index, step) in trajectory.steps.iter().enumerate() {
+            while let Some((i, segment)) = segments.next_if(|(_, s)| s.step == index) {
+                let margin = if free_motion(step) { clearance } else { 0.0 };
+                let motion = Sweep::Segment(i, segment);
+                let hit = c.sweep(
+                    step,
+                    segment.closed,
+                    &motion,
+                    margin,
+                    time,
+                    Some(&mut report.nearest),
+                );
+                time += segment.duration;
+                if let Some(hit) = hit {
+                    report.collision = Some(Collision::at(index, step, hit));
+                    return report;
+                }
+            }
+            c.apply(step);
+        }
+        report
+    }
+
+    /// A path around what the joint move of segment `index` meets; see [`detour`].
+    pub fn detour(
+        &self,
+        trajectory: &Trajectory,
+        index: usize,
+        clearance: f64,
+        start: &Start,
+    ) -> Result<Vec<Vec<f64>>, NoDetour> {
+        let mut c = Checker::new(self, trajectory, start);
+        let segment = &trajectory.segments[index];
+        for step in &trajectory.steps[..segment.step] {
+            c.apply(step);
+        }
+        let step = &trajectory.steps[segment.step];
+        let margin = if free_motion(step) { clearance } else { 0.0 };
+        let mut space = Space {
+            checker: &c,
+            step,
+            closed: segment.closed,
+            margin,
+        };
+        rrt::plan(
+            &mut space,
+            &segment.from,
+            &segment.to,
+            &BUDGET,
+            seed(&segment.from, &segment.to),
+        )
+        .map(|p| p.waypoints)
+        .map_err(|no| {
+            // Where an end is blocked, what blocks it is the collision to name.
+            let (q, t) = match no {
+                rrt::NoPath::StartBlocked => (&segment.from, 0.0),
+                rrt::NoPath::GoalBlocked => (&segment.to, segment.duration),
+                _ => {
+                    return NoDetour {
+                        why: no,
+                        blocked: None,
+                    };
+                }
+            };
+            let time: f64 = trajectory.segments[..index]
+                .iter()
+                .map(|s| s.duration)
+                .sum();
+            let still = Sweep::Still(q);
+            let hit = c
+                .sweep(step, segment.closed, &still, margin, time + t, None)
+                .map(|hit| Box::new(Collision::at(segment.step, step, hit)));
+            NoDetour {
+                why: no,
+                blocked: hit,
+            }
+        })
+    }
+}
+
+/// Where the parts are when a checked stretch of motion starts: `placed`
+/// (the others in stock), and the task done last (whose part the gripper
+/// leaves on the way home).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Start {
+    pub placed: Vec<bool>,
+    pub last: Option<usize>,
+}
+
+impl Start {
+    /// The start of a program: every part in stock.
+    pub fn program(model: &Model) -> Start {
+        Start {
+            placed: vec![false; model.parts.len()],
+            last: model.program.tasks.len().checked_sub(1),
+        }
+    }
+}
+
+/// One check's view of the world: where each part is now.
+struct Checker<'w, 'a> {
+    world: &'w World<'a>,
+    trajectory: &'w Trajectory,
+    state: Vec<State>,
+    /// The task done last, whose part the gripper may touch on the way home.
+    last: Option<usize>,
+    /// What stands now, placed: the table and the parts not carried (kept
+    /// as the parts move, not rebuilt for every sweep).
+    standing: Vec<(Obstacle, Placed)>,
+}
+
+impl<'w, 'a> std::ops::Deref for Checker<'w, 'a> {
+    type Target = World<'a>;
+    fn deref(&self) -> &World<'a> {
+        self.world
+    }
+}
+
+impl<'w, 'a> Checker<'w, 'a> {
+    fn new(world: &'w World<'a>, trajectory: &'w Trajectory, start: &Start) -> Checker<'w, 'a> {
+        let state = start
+            .placed
+            .iter()
+            .map(|&p| if p { State::Placed } else { State::InStock })
+            .collect();
+        let mut c = Checker {
+            world,
+            trajectory,
+            state,
+            last: start.last,
             standing: Vec::new(),
         };
         c.standing = c.obstacles();
@@ -442,14 +521,15 @@ impl<'a> Checker<'a> {
     }
 
     fn task_part(&self, step: &Step) -> Option<usize> {
-        task_part(self.model, step)
+        let task = step.task.or(self.last)?;
+        self.model.program.tasks.get(task).map(|t| t.part.0)
     }
 
     /// The gripper (its jaws `closed` or open) and the carried part in a step.
     fn tool_bodies(&self, step: &Step, closed: bool) -> Vec<(Body, Role)> {
         let robot = &self.model.robot;
         let shape = &self.gripper;
-        let jaws = jaws(self.model, self.scene, shape, step, closed);
+        let jaws = jaws_of(self.model, self.scene, shape, self.task_part(step), closed);
         // The gripper is bolted to the last link: it counts as that link.
         let link = self.links.iter().map(|b| b.link).max().unwrap_or(0);
         let mut out: Vec<(Body, Role)> =
@@ -739,8 +819,19 @@ fn task_part(model: &Model, step: &Step) -> Option<usize> {
 /// open a little wider ([`OPEN_GAP`] each side, at most the opening), across
 /// its narrower side; the fingertips reach at most half its height down.
 pub fn jaws(model: &Model, scene: &Scene, shape: &GripperShape, step: &Step, closed: bool) -> Jaws {
+    jaws_of(model, scene, shape, task_part(model, step), closed)
+}
+
+/// The jaws on `part` (none: open as wide as they go).
+fn jaws_of(
+    model: &Model,
+    scene: &Scene,
+    shape: &GripperShape,
+    part: Option<usize>,
+    closed: bool,
+) -> Jaws {
     let opening = model.gripper.opening.1;
-    match task_part(model, step) {
+    match part {
         None => Jaws {
             gap: opening,
             along_x: true,
@@ -865,7 +956,8 @@ mod tests {
         // 160° and wrist 2 at 180° turn the wrist, and the gripper on it,
         // back into the base's column.
         let (model, scene, trajectory) = example("ur5e-pendulum");
-        let c = Checker::new(&model, &scene, &trajectory);
+        let world = World::new(&model, &scene);
+        let c = Checker::new(&world, &trajectory, &Start::program(&model));
         let q = [0.0, -90.0f64, 160.0, 0.0, 180.0, 0.0].map(f64::to_radians);
         let hit = c.sweep(
             &trajectory.steps[0],
@@ -896,13 +988,15 @@ mod tests {
         // The thesis robot: column, arm (a slide), quill (a slide), and the
         // gripper on the quill: no pair of them is checked.
         let (model, scene, trajectory) = example("sample4");
-        let c = Checker::new(&model, &scene, &trajectory);
+        let world = World::new(&model, &scene);
+        let c = Checker::new(&world, &trajectory, &Start::program(&model));
         assert_eq!(c.ranks, [0, 1, 2]);
         assert_eq!(c.slides[..3], [false, true, true]);
         assert!(!c.self_checked(Role::Link(0), Role::Gripper));
         // The UR5e: the base's column and the wrist's links are three apart.
         let (model, scene, trajectory) = example("ur5e-pendulum");
-        let c = Checker::new(&model, &scene, &trajectory);
+        let world = World::new(&model, &scene);
+        let c = Checker::new(&world, &trajectory, &Start::program(&model));
         assert!(c.self_checked(Role::Link(0), Role::Link(3)));
         assert!(!c.self_checked(Role::Link(2), Role::Link(4)));
         assert!(c.self_checked(Role::Link(2), Role::Gripper));
