@@ -93,12 +93,19 @@ pub fn checked_program(
 pub fn plan(
     file: &SourceFile,
 ) -> Result<(sema::Model, plan::Plan, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
+    planned(file).map(|(model, _, plan, diagnostics)| (model, plan, diagnostics))
+}
+
+/// [`plan`], with the scene.
+pub fn planned(
+    file: &SourceFile,
+) -> Result<(sema::Model, geom::Scene, plan::Plan, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
     let (model, scene, mut diagnostics) =
         checked_program(file, "planning orders the tasks of a `program`")?;
     match plan::plan(&model, &scene) {
         Ok((plan, warnings)) => {
             diagnostics.extend(diagnostics::boxed(warnings));
-            Ok((model, plan, diagnostics))
+            Ok((model, scene, plan, diagnostics))
         }
         Err(errors) => {
             diagnostics.extend(diagnostics::boxed(errors));

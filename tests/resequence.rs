@@ -4,19 +4,31 @@
 //! give stated programs.
 
 use asmc::diagnostics::SourceFile;
+use asmc::geom::Scene;
 use asmc::plan::Plan;
 use asmc::plan::enumerate::{Extensions, rank};
 use asmc::reseq::{self, Selection};
+use asmc::sema::Model;
 use asmc::syntax::ast::File;
 use num_bigint::BigUint;
 
 fn load(name: &str) -> (File, Plan, Vec<f64>) {
+    let (ast, model, _, plan) = taught(name);
+    (ast, plan, reseq::volumes(&model))
+}
+
+/// A shipped example's syntax, model, scene and plan.
+fn taught(name: &str) -> (File, Model, Scene, Plan) {
     let path = format!("{}/examples/{name}.asm", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).expect("readable");
-    let (model, plan, _) = asmc::plan(&SourceFile::new(path, text.clone()))
+    let (model, scene, plan, _) = asmc::planned(&SourceFile::new(path, text.clone()))
         .unwrap_or_else(|d| panic!("{} diagnostics", d.len()));
-    let volumes = reseq::volumes(&model);
-    (asmc::syntax::parse(&text).expect("parses"), plan, volumes)
+    (
+        asmc::syntax::parse(&text).expect("parses"),
+        model,
+        scene,
+        plan,
+    )
 }
 
 /// Every feasible order of the plan, by the planner's own walk (the oracle).
@@ -31,21 +43,29 @@ fn orders(plan: &Plan) -> Vec<Vec<usize>> {
 
 /// Every program, chosen and compiled on all cores as `asmc resequence --all`
 /// does, in SeqNo order.
-fn all_programs(ast: &File, plan: &Plan, volumes: &[f64]) -> Vec<reseq::Program> {
+fn all_programs(name: &str) -> Vec<reseq::Program> {
+    let (ast, model, scene, plan) = taught(name);
     let all = Selection {
         all: true,
         ..Selection::default()
     };
-    let choice = reseq::choose(plan, volumes, &all).expect("no guard with --all");
+    let choice = reseq::choose(&plan, &reseq::volumes(&model), &all).expect("no guard with --all");
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
     let mut programs = Vec::new();
-    let run = reseq::compile_all(ast, plan, choice, reseq::workers(), &|_| {}, |outcome| {
-        let number = outcome.number;
-        let program = outcome
-            .result
-            .unwrap_or_else(|f| panic!("sequence {number}: {} diagnostics", f.diagnostics.len()));
-        programs.push(program);
-        Ok::<(), ()>(())
-    });
+    let run = reseq::compile_all(
+        &reprogrammer,
+        choice,
+        reseq::workers(),
+        &|_| {},
+        |outcome| {
+            let number = outcome.number;
+            let program = outcome.result.unwrap_or_else(|f| {
+                panic!("sequence {number}: {} diagnostics", f.diagnostics.len())
+            });
+            programs.push(program);
+            Ok::<(), ()>(())
+        },
+    );
     assert!(run.is_ok(), "a worker panicked");
     programs
 }
@@ -53,10 +73,7 @@ fn all_programs(ast: &File, plan: &Plan, volumes: &[f64]) -> Vec<reseq::Program>
 /// The pendulum's 840 programs, compiled once for the tests that read them.
 fn pendulum_programs() -> &'static [reseq::Program] {
     static PROGRAMS: std::sync::OnceLock<Vec<reseq::Program>> = std::sync::OnceLock::new();
-    PROGRAMS.get_or_init(|| {
-        let (ast, plan, volumes) = load("pendulum");
-        all_programs(&ast, &plan, &volumes)
-    })
+    PROGRAMS.get_or_init(|| all_programs("pendulum"))
 }
 
 #[test]
@@ -85,8 +102,7 @@ fn every_pendulum_program_checks_and_compiles_and_the_index_matches_appendix_a2(
 
 #[test]
 fn every_random8_program_checks_and_compiles() {
-    let (ast, plan, volumes) = load("random8");
-    let programs = all_programs(&ast, &plan, &volumes);
+    let programs = all_programs("random8");
     assert_eq!(programs.len(), 48);
     for p in &programs {
         let checked = asmc::check(&SourceFile::new("emitted.asm", p.text.clone()));
@@ -132,11 +148,48 @@ fn the_fastest_pendulum_program_is_sequence_801() {
     let (best, program) = pendulum_programs()
         .iter()
         .enumerate()
-        .min_by(|a, b| a.1.cycle.total_cmp(&b.1.cycle).then(a.0.cmp(&b.0)))
+        .min_by_key(|(k, p)| (reseq::rank(p.picos), *k))
         .expect("programs");
     assert_eq!(best + 1, 801);
     assert_eq!(format!("{:.3}", program.cycle), "75.023");
     assert!(program.text.starts_with(
         "// SeqNo : 801 Table => Splate1 => Shaft => Lever => Spacer1 => Spacer2 => Spacer3 => Spacer4 => Spiece => Splate2\n"
     ));
+}
+
+#[test]
+fn programs_from_the_remembered_task_motions_equal_the_programs_checked_and_compiled_anew() {
+    // The reprogrammer lowers the taught tasks from each cell once; each
+    // program re-printed, re-checked and compiled alone must be the same,
+    // byte for byte: every 7th pendulum program (120), all 48 of random8,
+    // the 5 of sample4 and worst7's first 50.
+    for (name, every, most) in [
+        ("pendulum", 7, 840),
+        ("random8", 1, 48),
+        ("sample4", 1, 5),
+        ("worst7", 1, 50),
+    ] {
+        let (ast, model, scene, plan) = taught(name);
+        let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+        let mut compared = 0;
+        for (k, order) in orders(&plan).iter().enumerate().take(most) {
+            if k % every != 0 {
+                continue;
+            }
+            let number = (k + 1).to_string();
+            let fast = reprogrammer.program(order, &number);
+            let anew = reseq::program(&ast, &plan, order, &number);
+            match (fast, anew) {
+                (Ok(a), Ok(b)) => {
+                    assert_eq!(a.text, b.text, "{name} {number}");
+                    assert_eq!(format!("{:.6}", a.cycle), format!("{:.6}", b.cycle));
+                    assert_eq!(a.picos, b.picos, "{name} {number}");
+                }
+                (Err(a), Err(b)) => assert_eq!(a.text, b.text, "{name} {number}"),
+                _ => panic!("{name} {number}: one compiles, the other does not"),
+            }
+            compared += 1;
+        }
+        assert_eq!(compared, most.div_ceil(every), "{name}");
+    }
 }

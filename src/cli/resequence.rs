@@ -20,8 +20,8 @@ pub(super) struct Reseq {
 }
 
 pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
-    let (file, (model, plan)) = match load(path, Format::Human, |f| {
-        crate::plan(f).map(|(m, p, w)| ((m, p), w))
+    let (file, (model, scene, plan)) = match load(path, Format::Human, |f| {
+        crate::planned(f).map(|(m, s, p, w)| ((m, s, p), w))
     }) {
         Ok(loaded) => loaded,
         Err(code) => return code,
@@ -77,12 +77,21 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         Err(e) => return unwritten(e),
     };
     let threads = reseq::workers();
-    let run = reseq::write_programs(&ast, &plan, choice, threads, &progress, &mut out, |o, f| {
-        // Feasible by the precedences, but not for this robot: reported, skipped.
-        let source = SourceFile::new(format!("sequence {}", o.number), f.text.clone());
-        let drawn = diagnostics::render(&source, &f.diagnostics, style());
-        let _ = std::io::stderr().write_all(drawn.as_bytes());
-    });
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let run = reseq::write_programs(
+        &reprogrammer,
+        &plan,
+        choice,
+        threads,
+        &progress,
+        &mut out,
+        |o, f| {
+            // Feasible by the precedences, but not for this robot: reported, skipped.
+            let source = SourceFile::new(format!("sequence {}", o.number), f.text.clone());
+            let drawn = diagnostics::render(&source, &f.diagnostics, style());
+            let _ = std::io::stderr().write_all(drawn.as_bytes());
+        },
+    );
     if interactive {
         say!();
     }

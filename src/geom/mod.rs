@@ -23,7 +23,7 @@ use crate::base;
 use crate::sema::model::{Model, PartId, Pose, Support};
 use crate::syntax::Span;
 use stack::Aabb;
-use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The assembled scene: the table and every part in its final pose, with
 /// what lowering and the pictures need of each part (its own solid, its
@@ -36,7 +36,7 @@ pub struct Scene {
     pub shapes: Vec<Shape>,
     pub footprints: Vec<Region>,
     bounds: Vec<Option<Aabb>>,
-    exact_tests: Cell<usize>,
+    exact_tests: AtomicUsize,
 }
 
 impl Scene {
@@ -118,7 +118,7 @@ impl Scene {
             shapes,
             footprints,
             bounds,
-            exact_tests: Cell::new(0),
+            exact_tests: AtomicUsize::new(0),
         }
     }
 
@@ -131,7 +131,7 @@ impl Scene {
         if !a.footprint().overlaps(&b.footprint()) {
             return false;
         }
-        self.exact_tests.set(self.exact_tests.get() + 1);
+        self.exact_tests.fetch_add(1, Ordering::Relaxed);
         query::footprints_overlap(&self.footprints[i.0], &self.footprints[j.0])
     }
 
@@ -161,7 +161,7 @@ impl Scene {
 
     /// How many exact (2D Boolean) pair tests have run.
     pub fn exact_tests(&self) -> usize {
-        self.exact_tests.get()
+        self.exact_tests.load(Ordering::Relaxed)
     }
 }
 

@@ -20,5 +20,7 @@ mod program;
 mod run;
 
 pub use output::{Index, ProgramNames, amount, volumes, workers, write_programs};
-pub use program::{Failure, Program, larger_first, program, reordered};
+pub use program::{
+    Failure, Program, Reprogrammer, Run, larger_first, picos, program, rank, reordered,
+};
 pub use run::{Choice, Outcome, PROGRAM_GUARD, Refused, Selection, Stopped, choose, compile_all};

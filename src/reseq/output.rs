@@ -2,12 +2,11 @@
 //! compiled, then `index.txt` — one line per program (its sequence, order and
 //! cycle time) and one per sequence the robot cannot do.
 
-use super::program::{Failure, Program};
+use super::program::{Failure, Program, Reprogrammer};
 use super::run::{Choice, Outcome, Stopped, compile_all};
 use crate::io::{OutputDir, WriteError};
 use crate::plan::Plan;
 use crate::sema::Model;
-use crate::syntax::ast::File;
 use num_bigint::BigUint;
 
 /// The parts' volumes in the taught order, cubic metres (0 for a solid that
@@ -137,7 +136,7 @@ impl Index {
 /// `index.txt`; `failed` is shown each sequence the robot cannot do. Returns
 /// how many programs were written; `out` is left to commit.
 pub fn write_programs(
-    ast: &File,
+    reprogrammer: &Reprogrammer,
     plan: &Plan,
     choice: Choice,
     threads: usize,
@@ -148,7 +147,7 @@ pub fn write_programs(
     let names = ProgramNames::new(plan.sequence_count(), choice.count);
     let mut index = Index::new(choice.method.as_deref());
     let mut written = 0usize;
-    compile_all(ast, plan, choice, threads, progress, |outcome| {
+    compile_all(reprogrammer, choice, threads, progress, |outcome| {
         match &outcome.result {
             Ok(p) => {
                 index.program(p);

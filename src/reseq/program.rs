@@ -2,10 +2,16 @@
 //! checked and compiled, a colliding taught `move` dropped.
 
 use crate::diagnostics::{BoxedDiagnostic, SourceFile};
+use crate::geom::Scene;
 use crate::plan::Plan;
+use crate::sema::Model;
+use crate::sema::model::{OpKind as ModelOp, Task};
 use crate::syntax::ast::{Comment, File, Item, OpKind, Span};
 use crate::syntax::{print, printer};
 use crate::traj::KinError;
+use crate::traj::lower::{Cell, Failed, Lowering};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 
 /// One re-programmed program.
 #[derive(Clone, Debug)]
@@ -14,6 +20,10 @@ pub struct Program {
     pub text: String,
     /// The cycle time of the compiled program, seconds.
     pub cycle: f64,
+    /// The cycle time as the sum of the times of the tasks and of the
+    /// return home, each in whole picoseconds: exact and additive in any
+    /// order, as the exact optimiser needs.
+    pub picos: u64,
     /// The taught `move`s dropped because they would collide in this order.
     pub dropped: Vec<String>,
 }
@@ -61,9 +71,11 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
                 let header = header(plan, order, number, cycle, &dropped, &planned);
                 let mut with_header = file.clone();
                 prepend_comments(&mut with_header, header);
+                let picos = task_picos(&compiled.trajectory);
                 return Ok(Program {
                     text: print(&with_header),
                     cycle,
+                    picos,
                     dropped,
                 });
             }
@@ -85,6 +97,222 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
             }
         }
     }
+}
+
+/// Re-programming with the taught program checked once: each re-ordered
+/// program is the taught tasks lowered one at a time from the cell the task
+/// before leaves ([`Lowering::task`]), and a task lowered from a cell is
+/// remembered, so that the programs that reach the same cell before a task
+/// (the same parts placed, the arm where the same task left it) share its
+/// motion. Equal to re-printing, re-checking and compiling each program
+/// ([`program`]), which is what a program that fails still goes through, for
+/// its diagnostics.
+pub struct Reprogrammer<'a> {
+    ast: &'a File,
+    plan: &'a Plan,
+    model: &'a Model,
+    lowering: Lowering<'a>,
+    memo: Mutex<HashMap<Key, Option<Arc<Run>>>>,
+}
+
+/// The most task motions remembered (each a few hundred bytes): past it the
+/// memory is cleared and filled again.
+const MEMO_LIMIT: usize = 200_000;
+
+/// What a task's motion depends on: the task (`None`: the return home), the
+/// parts placed, the joint values and the tool pose it starts from, and (for
+/// the return home, whose gripper leaves the last part) the task before.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct Key {
+    task: Option<usize>,
+    placed: Vec<bool>,
+    q: Vec<u64>,
+    tool: [u64; 4],
+    last: Option<usize>,
+}
+
+impl Key {
+    fn new(task: Option<usize>, cell: &Cell) -> Key {
+        let p = cell.tool.position;
+        Key {
+            task,
+            placed: cell.placed.clone(),
+            q: cell.q.iter().map(|x| x.to_bits()).collect(),
+            tool: [p[0], p[1], p[2], cell.tool.yaw].map(f64::to_bits),
+            last: if task.is_none() { cell.last } else { None },
+        }
+    }
+}
+
+/// A task done from a cell: its time, the cell it leaves, the taught
+/// `move`s dropped (their index at the time, and why), the paths planned.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// The time, s, and in whole picoseconds.
+    pub seconds: f64,
+    pub picos: u64,
+    pub end: Cell,
+    pub dropped: Vec<(usize, String)>,
+    pub planned: Vec<String>,
+}
+
+impl<'a> Reprogrammer<'a> {
+    /// `model` and `scene` are the taught program's, `ast` its syntax.
+    pub fn new(ast: &'a File, plan: &'a Plan, model: &'a Model, scene: &'a Scene) -> Self {
+        Reprogrammer {
+            ast,
+            plan,
+            model,
+            lowering: Lowering::new(model, scene),
+            memo: Mutex::new(HashMap::new()),
+        }
+    }
+
+    /// The program of the tasks in `order`; `number` its sequence number.
+    pub fn program(&self, order: &[usize], number: &str) -> Result<Program, Failure> {
+        let Some(runs) = self.runs(order) else {
+            // It fails: its own check and compile say why, where.
+            return program(self.ast, self.plan, order, number);
+        };
+        let cycle: f64 = runs.iter().map(|r| r.seconds).sum();
+        let picos = runs.iter().map(|r| r.picos).sum();
+        let mut file = reordered(self.ast, order);
+        let mut dropped = Vec::new();
+        let mut planned = Vec::new();
+        for (position, run) in runs.iter().enumerate() {
+            for (op, note) in &run.dropped {
+                dropped.extend(remove_move(&mut file, position, *op, note));
+            }
+            planned.extend(run.planned.iter().cloned());
+        }
+        let header = header(self.plan, order, number, cycle, &dropped, &planned);
+        prepend_comments(&mut file, header);
+        Ok(Program {
+            text: print(&file),
+            cycle,
+            picos,
+            dropped,
+        })
+    }
+
+    /// The runs of the tasks in `order` and of the return home, each from
+    /// where the one before leaves the cell; `None` if one fails.
+    pub fn runs(&self, order: &[usize]) -> Option<Vec<Arc<Run>>> {
+        let mut cell = Cell::start(self.model);
+        let mut runs = Vec::with_capacity(order.len() + 1);
+        for task in order.iter().map(|&t| Some(t)).chain([None]) {
+            let run = self.run(task, &cell)?;
+            cell = run.end.clone();
+            runs.push(run);
+        }
+        Some(runs)
+    }
+
+    /// Task `task` (`None`: the return home) from `cell`, remembered.
+    pub fn run(&self, task: Option<usize>, cell: &Cell) -> Option<Arc<Run>> {
+        let key = Key::new(task, cell);
+        if let Some(run) = self.lock().get(&key) {
+            return run.clone();
+        }
+        let run = self.lowered(task, cell).map(Arc::new);
+        let mut memo = self.lock();
+        if memo.len() >= MEMO_LIMIT {
+            memo.clear();
+        }
+        memo.insert(key, run.clone());
+        run
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashMap<Key, Option<Arc<Run>>>> {
+        self.memo.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Lower a task from a cell; a taught `move` that collides is dropped
+    /// and the task lowered again, as [`program`] does.
+    fn lowered(&self, task: Option<usize>, cell: &Cell) -> Option<Run> {
+        let Some(t) = task else {
+            let piece = self.lowering.home(cell, true);
+            return piece.failure.is_none().then(|| Run {
+                seconds: piece.duration,
+                picos: picos(piece.duration),
+                planned: planned(&piece),
+                end: piece.end,
+                dropped: Vec::new(),
+            });
+        };
+        let mut taught: Task = self.model.program.tasks[t].clone();
+        let mut dropped = Vec::new();
+        loop {
+            let piece = self.lowering.task(cell, t, &taught, true);
+            let Some((_, failure)) = piece.failure else {
+                return Some(Run {
+                    seconds: piece.duration,
+                    picos: picos(piece.duration),
+                    planned: planned(&piece),
+                    end: piece.end,
+                    dropped,
+                });
+            };
+            let Failed::Collision(hit, _) = &failure else {
+                return None;
+            };
+            let op = hit.op;
+            if !matches!(taught.ops.get(op)?.kind, ModelOp::Move { .. }) {
+                return None;
+            }
+            let trajectory = crate::traj::Trajectory {
+                robot: Arc::new(self.model.robot.clone()),
+                steps: piece.steps,
+                segments: Vec::new(),
+            };
+            dropped.push((op, failure.into_error(&trajectory, 0, 0.0).to_string()));
+            taught.ops.remove(op);
+        }
+    }
+}
+
+/// The sum of the times of a program's tasks (and of its return home),
+/// each in whole picoseconds, as [`Reprogrammer::program`] adds them.
+fn task_picos(trajectory: &crate::traj::Trajectory) -> u64 {
+    let mut times: Vec<(Option<usize>, f64)> = Vec::new();
+    for s in &trajectory.segments {
+        let task = trajectory.step_of(s).task;
+        match times.last_mut() {
+            Some((t, d)) if *t == task => *d += s.duration,
+            _ => times.push((task, s.duration)),
+        }
+    }
+    times.iter().map(|(_, d)| picos(*d)).sum()
+}
+
+/// Seconds as whole picoseconds (a cycle of 24 h is 8.64·10¹⁶ of them).
+pub fn picos(seconds: f64) -> u64 {
+    (seconds * 1e12).round() as u64
+}
+
+/// What programs are ranked by: the cycle time in whole microseconds, so
+/// that programs the same but for the rounding of their sums (the
+/// pendulum's spacers in any order) are equally fast, and the one of the
+/// smaller SeqNo goes first.
+pub fn rank(picos: u64) -> u64 {
+    picos.saturating_add(500_000) / 1_000_000
+}
+
+/// The header's line for each path planned around an obstacle in a piece.
+fn planned(piece: &crate::traj::lower::Piece) -> Vec<String> {
+    piece
+        .detours
+        .iter()
+        .map(|d| {
+            format!(
+                "`{}` would meet `{}` (`{}`); compiled as a path around it, {} waypoints",
+                piece.steps[d.step].label,
+                d.hit.other,
+                d.hit.what,
+                d.waypoints.len()
+            )
+        })
+        .collect()
 }
 
 /// The program of `ast` with its tasks in `order`.

@@ -3,11 +3,10 @@
 //! streamed from the walk, never collected, so that memory does not grow with
 //! their number.
 
-use super::program::{Failure, Program, larger_first, program};
+use super::program::{Failure, Program, Reprogrammer, larger_first};
 use crate::plan::Plan;
 use crate::plan::count::TooWide;
 use crate::plan::enumerate::{Walker, rank};
-use crate::syntax::ast::File;
 use num_bigint::BigUint;
 use std::collections::{BTreeMap, BinaryHeap};
 use std::sync::Mutex;
@@ -167,8 +166,7 @@ pub enum Stopped<E> {
 /// told how many programs are compiled so far. At most a few outcomes per
 /// worker are held at once (all `best` of them with `--best`).
 pub fn compile_all<E>(
-    ast: &File,
-    plan: &Plan,
+    reprogrammer: &Reprogrammer,
     mut choice: Choice,
     threads: usize,
     progress: &(dyn Fn(usize) + Sync),
@@ -201,7 +199,7 @@ pub fn compile_all<E>(
                         break;
                     };
                     let compiled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                        program(ast, plan, &order, &number.to_string())
+                        reprogrammer.program(&order, &number.to_string())
                     }));
                     let Ok(result) = compiled else {
                         panicked.store(true, Ordering::Relaxed);
@@ -262,12 +260,13 @@ struct Fastest {
     heap: BinaryHeap<ByCycle>,
 }
 
-/// An outcome with a program, ordered by cycle time, then SeqNo.
+/// An outcome with a program, ordered by cycle time (to the microsecond,
+/// [`super::program::rank`]), then SeqNo.
 struct ByCycle(Outcome);
 
 impl ByCycle {
-    fn key(&self) -> (f64, &BigUint) {
-        let cycle = self.0.result.as_ref().map_or(f64::INFINITY, |p| p.cycle);
+    fn key(&self) -> (u64, &BigUint) {
+        let cycle = (self.0.result.as_ref()).map_or(u64::MAX, |p| super::program::rank(p.picos));
         (cycle, &self.0.number)
     }
 }
@@ -289,7 +288,7 @@ impl PartialOrd for ByCycle {
 impl Ord for ByCycle {
     fn cmp(&self, other: &ByCycle) -> std::cmp::Ordering {
         let ((a, m), (b, n)) = (self.key(), other.key());
-        a.total_cmp(&b).then_with(|| m.cmp(n))
+        a.cmp(&b).then_with(|| m.cmp(n))
     }
 }
 
