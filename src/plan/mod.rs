@@ -6,6 +6,7 @@
 //! the sequences themselves, streamed in lexicographic order of the taught
 //! index (the order of the thesis' Appendix A).
 
+pub mod best;
 pub mod count;
 pub mod enumerate;
 pub(crate) mod error;
