@@ -73,20 +73,16 @@ pub(super) fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
                 code = ExitCode::FAILURE;
                 return Ok(());
             };
-            let mut number = skip + 1u32;
+            let mut lines = report::SequenceLines::new(&plan, &(skip + 1u32));
             let mut printed = 0u64;
             while out.limit.is_none_or(|l| printed < l) {
                 let Some(order) = walk.next_sequence() else {
                     break;
                 };
-                writeln!(
-                    w,
-                    "{}",
-                    report::sequence_line(&plan, &number.to_string(), order)
-                )?;
-                number += 1u32;
+                lines.write(w, order)?;
                 printed += 1;
             }
+            lines.flush(w)?;
             return Ok(());
         }
         match format {

@@ -97,9 +97,108 @@ pub fn write_text(w: &mut dyn std::io::Write, plan: &Plan, matrices: bool) -> st
     w.write_all(out.as_bytes())
 }
 
-/// One line of the sequence list: `SeqNo : 1 Table => Splate1 => …`.
-pub fn sequence_line(plan: &Plan, number: &str, order: &[usize]) -> String {
+/// One line of the sequence list: `SeqNo : 1 Table => Splate1 => …`
+/// (what [`SequenceLines`] writes, formatted).
+#[cfg(test)]
+fn sequence_line(plan: &Plan, number: &str, order: &[usize]) -> String {
     format!("SeqNo : {number} {}", plan.sequence_text(order))
+}
+
+/// The lines of the sequence list, numbered from a first SeqNo, as fast as
+/// they can be copied out: the names' bytes prepared once, the line kept
+/// from one sequence to the next (consecutive sequences share most of their
+/// prefix: only the names after the first change are copied again), the
+/// number counted up in its decimal digits, and the lines gathered into
+/// large writes. A big-integer to-string and a format a line were nine
+/// tenths of listing them.
+pub struct SequenceLines {
+    /// `SeqNo : ` and the digits of the next number.
+    digits: Vec<u8>,
+    /// ` Table => Name => …` of the last sequence, where ` Table` ends and
+    /// where each name ends.
+    body: Vec<u8>,
+    table: usize,
+    ends: Vec<usize>,
+    last: Vec<usize>,
+    /// ` => Name` for each part.
+    names: Vec<Vec<u8>>,
+    /// Lines not written yet.
+    out: Vec<u8>,
+}
+
+impl SequenceLines {
+    const HEAD: &'static [u8] = b"SeqNo : ";
+    /// The bytes gathered before a write.
+    const CHUNK: usize = 1 << 16;
+
+    pub fn new(plan: &Plan, first: &num_bigint::BigUint) -> SequenceLines {
+        let mut digits = Self::HEAD.to_vec();
+        digits.extend_from_slice(first.to_string().as_bytes());
+        let body = format!(" {}", plan.table).into_bytes();
+        SequenceLines {
+            digits,
+            table: body.len(),
+            body,
+            ends: Vec::new(),
+            last: Vec::new(),
+            names: plan
+                .parts
+                .iter()
+                .map(|p| format!(" => {p}").into_bytes())
+                .collect(),
+            out: Vec::with_capacity(Self::CHUNK + 4096),
+        }
+    }
+
+    /// Add the line of `order` and count on; written out in chunks.
+    pub fn write(&mut self, w: &mut dyn std::io::Write, order: &[usize]) -> std::io::Result<()> {
+        let same = order
+            .iter()
+            .zip(&self.last)
+            .take_while(|(a, b)| a == b)
+            .count();
+        let keep = match same {
+            0 => self.table,
+            _ => self.ends[same - 1],
+        };
+        self.body.truncate(keep);
+        self.ends.truncate(same);
+        self.last.truncate(same);
+        for &x in &order[same..] {
+            self.body.extend_from_slice(&self.names[x]);
+            self.ends.push(self.body.len());
+            self.last.push(x);
+        }
+        self.out.extend_from_slice(&self.digits);
+        self.out.extend_from_slice(&self.body);
+        self.out.push(b'\n');
+        self.count_on();
+        if self.out.len() >= Self::CHUNK {
+            self.flush(w)?;
+        }
+        Ok(())
+    }
+
+    /// Write out the lines gathered; call once at the end.
+    pub fn flush(&mut self, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        w.write_all(&self.out)?;
+        self.out.clear();
+        Ok(())
+    }
+
+    /// The next number, in place: trailing nines roll over to zeros.
+    fn count_on(&mut self) {
+        let head = Self::HEAD.len();
+        for d in self.digits[head..].iter_mut().rev() {
+            if *d == b'9' {
+                *d = b'0';
+            } else {
+                *d += 1;
+                return;
+            }
+        }
+        self.digits.insert(head, b'1');
+    }
 }
 
 /// The plan for tools.
@@ -160,5 +259,50 @@ impl Serialize for JsonRow<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let JsonRow(plan, which, i) = *self;
         s.collect_seq(which.row(plan, i))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::Poset;
+
+    #[test]
+    fn sequence_lines_count_on_in_their_digits() {
+        let plan = Plan {
+            parts: vec!["A".into(), "B".into()],
+            table: "Table".into(),
+            matrices: crate::plan::Matrices::deduce_among(
+                2,
+                false,
+                |_, _| None,
+                |_, _| false,
+                crate::plan::matrices::STORE_LIMIT,
+            )
+            .expect("small"),
+            poset: Poset::new(2, &[]),
+            counts: None,
+        };
+        for first in [1u32, 8, 98, 999, 12_345] {
+            let mut lines = SequenceLines::new(&plan, &first.into());
+            let mut out = Vec::new();
+            for k in 0..3 {
+                let order = if k == 1 { [0, 1] } else { [1, 0] };
+                lines.write(&mut out, &order).expect("in memory");
+                lines.flush(&mut out).expect("in memory");
+                let expected = sequence_line(&plan, &(first + k).to_string(), &order);
+                assert!(String::from_utf8_lossy(&out).ends_with(&format!("{expected}\n")));
+            }
+        }
+        // 9 → 10, 99 → 100 roll over.
+        let mut lines = SequenceLines::new(&plan, &99u32.into());
+        let mut out = Vec::new();
+        lines.write(&mut out, &[0, 1]).expect("in memory");
+        lines.write(&mut out, &[0, 1]).expect("in memory");
+        lines.flush(&mut out).expect("in memory");
+        assert_eq!(
+            String::from_utf8_lossy(&out),
+            "SeqNo : 99 Table => A => B\nSeqNo : 100 Table => A => B\n"
+        );
     }
 }
