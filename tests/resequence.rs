@@ -49,8 +49,8 @@ fn all_programs(name: &str) -> Vec<reseq::Program> {
         all: true,
         ..Selection::default()
     };
-    let choice = reseq::choose(&plan, &reseq::volumes(&model), &all).expect("no guard with --all");
     let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let choice = reseq::choose(&reprogrammer, &all).expect("no guard with --all");
     let mut programs = Vec::new();
     let run = reseq::compile_all(
         &reprogrammer,
@@ -192,4 +192,43 @@ fn programs_from_the_remembered_task_motions_equal_the_programs_checked_and_comp
         }
         assert_eq!(compared, most.div_ceil(every), "{name}");
     }
+}
+
+#[test]
+fn the_exact_best_equals_the_best_of_every_program_timed_one_by_one() {
+    // `--best K` by dynamic programming over the assembly states against
+    // every feasible program compiled and ranked (cycle time to the
+    // microsecond, ties by SeqNo): the pendulum's 840, the UR5e pendulum's
+    // 840, random8's 48.
+    for (name, total) in [("pendulum", 840), ("ur5e-pendulum", 840), ("random8", 48)] {
+        let (ast, model, scene, plan) = taught(name);
+        let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+        let mut timed: Vec<(u64, usize, Vec<usize>)> = orders(&plan)
+            .into_iter()
+            .enumerate()
+            .map(|(k, order)| {
+                let Ok(p) = reprogrammer.program(&order, "1") else {
+                    panic!("{name}: {order:?} compiles")
+                };
+                (reseq::rank(p.picos), k, order)
+            })
+            .collect();
+        assert_eq!(timed.len(), total);
+        timed.sort();
+        for k in [1, 5] {
+            let fastest = reseq::fastest(&reprogrammer, k).expect("fits");
+            let expected: Vec<&Vec<usize>> = timed.iter().take(k).map(|(_, _, o)| o).collect();
+            let found: Vec<&Vec<usize>> = fastest.iter().map(|(_, o)| o).collect();
+            assert_eq!(found, expected, "{name}, the {k} fastest");
+        }
+    }
+    // The fastest pendulum program is sequence 801 (75.023 s).
+    let (ast, model, scene, plan) = taught("pendulum");
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let fastest = reseq::fastest(&reprogrammer, 1).expect("fits");
+    assert_eq!(
+        asmc::plan::enumerate::rank(&plan.poset, &fastest[0].1),
+        Ok(Some(BigUint::from(800u32)))
+    );
+    assert_eq!(reseq::rank(fastest[0].0), 75_023_290);
 }

@@ -58,7 +58,8 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         best: options.best,
         larger_first: options.order == Some(Rule::LargerFirst),
     };
-    let choice = match reseq::choose(&plan, &reseq::volumes(&model), &selection) {
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let choice = match reseq::choose(&reprogrammer, &selection) {
         Ok(choice) => choice,
         Err(refused) => return refuse(refused),
     };
@@ -77,7 +78,6 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         Err(e) => return unwritten(e),
     };
     let threads = reseq::workers();
-    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
     let run = reseq::write_programs(
         &reprogrammer,
         &plan,
@@ -134,6 +134,17 @@ fn refuse(refused: Refused) -> ExitCode {
         Refused::TooWide(parts) => say!(
             "error: a piece of {parts} parts is too wide to count, so `--skip` cannot jump to its sequences"
         ),
+        Refused::TooLarge(t) => {
+            say!(
+                "error: the assembly states of `--best` would take {} MB at {} parts placed, more than the {} MB allowed",
+                t.bytes >> 20,
+                t.level,
+                t.limit >> 20
+            );
+            say!(
+                "  help: choose a window with `--limit N` (and `--skip K`) and compare its cycle times in index.txt"
+            );
+        }
     }
     ExitCode::FAILURE
 }

@@ -15,10 +15,12 @@
 //! number; [`write_programs`] puts them into the output directory under their
 //! [`ProgramNames`], with the [`Index`].
 
+mod best;
 mod output;
 mod program;
 mod run;
 
+pub use best::fastest;
 pub use output::{Index, ProgramNames, amount, volumes, workers, write_programs};
 pub use program::{
     Failure, Program, Reprogrammer, Run, larger_first, picos, program, rank, reordered,

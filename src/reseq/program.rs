@@ -168,6 +168,14 @@ impl<'a> Reprogrammer<'a> {
         }
     }
 
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+
+    pub fn plan(&self) -> &'a Plan {
+        self.plan
+    }
+
     /// The program of the tasks in `order`; `number` its sequence number.
     pub fn program(&self, order: &[usize], number: &str) -> Result<Program, Failure> {
         let Some(runs) = self.runs(order) else {

@@ -4,16 +4,14 @@
 //! their number.
 
 use super::program::{Failure, Program, Reprogrammer, larger_first};
-use crate::plan::Plan;
 use crate::plan::count::TooWide;
 use crate::plan::enumerate::{Walker, rank};
 use num_bigint::BigUint;
-use std::collections::{BTreeMap, BinaryHeap};
+use std::collections::BTreeMap;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-/// More programs than this are written only with `--limit` or `--all`, and
-/// `--best` compiles at most this many.
+/// More programs than this are written only with `--limit` or `--all`.
 pub const PROGRAM_GUARD: u64 = 10_000;
 
 /// Which programs to write.
@@ -44,6 +42,8 @@ pub enum Refused {
     /// The order is too wide to count (its largest piece has this many
     /// parts), so the sequences before the skip cannot be jumped.
     TooWide(usize),
+    /// The assembly states of an exact `--best` would not fit in memory.
+    TooLarge(crate::plan::best::TooLarge),
 }
 
 /// The sequences chosen, produced one at a time as `(SeqNo, order)`.
@@ -51,14 +51,14 @@ pub struct Choice {
     source: Source,
     /// How the programs were chosen, for the index (`None` for a window).
     pub method: Option<String>,
-    /// Keep only the `best` fastest programs.
-    pub best: Option<u32>,
     /// How many sequences are chosen (at most).
     pub count: u64,
 }
 
 enum Source {
     One(Option<(BigUint, Vec<usize>)>),
+    /// Chosen beforehand, in the order to write them.
+    List(std::vec::IntoIter<(BigUint, Vec<usize>)>),
     Walk {
         walk: Box<Walker>,
         number: BigUint,
@@ -70,6 +70,7 @@ impl Choice {
     fn next(&mut self) -> Option<(BigUint, Vec<usize>)> {
         match &mut self.source {
             Source::One(one) => one.take(),
+            Source::List(list) => list.next(),
             Source::Walk { walk, number, left } => {
                 if *left == 0 {
                     return None;
@@ -85,10 +86,11 @@ impl Choice {
 }
 
 /// Choose the sequences to write, every guard checked before any work.
-/// `volumes` are the parts' volumes in the taught order (for the larger-first rule).
-pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Choice, Refused> {
+/// `--best` is found here, exactly, by [`super::fastest`].
+pub fn choose(reprogrammer: &Reprogrammer, selection: &Selection) -> Result<Choice, Refused> {
+    let plan = reprogrammer.plan();
     if selection.larger_first {
-        let order = larger_first(plan, volumes);
+        let order = larger_first(plan, &super::volumes(reprogrammer.model()));
         let number = match rank(&plan.poset, &order) {
             Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
             Err(TooWide(parts)) => return Err(Refused::TooWide(parts)),
@@ -97,32 +99,41 @@ pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Cho
             count: 1,
             source: Source::One(Some((number, order))),
             method: Some("larger parts first (by volume), ties by the taught order".into()),
-            best: None,
+        });
+    }
+    if let Some(k) = selection.best {
+        let fastest = super::fastest(reprogrammer, k as usize).map_err(Refused::TooLarge)?;
+        let mut chosen = Vec::with_capacity(fastest.len());
+        for (_, order) in fastest {
+            let number = match rank(&plan.poset, &order) {
+                Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
+                Err(TooWide(parts)) => return Err(Refused::TooWide(parts)),
+            };
+            chosen.push((number, order));
+        }
+        let total = plan
+            .sequence_count()
+            .map_or("uncounted".to_string(), super::amount);
+        return Ok(Choice {
+            count: chosen.len() as u64,
+            source: Source::List(chosen.into_iter()),
+            method: Some(format!(
+                "exact: the {k} fastest of all {total} feasible programs, by dynamic programming over the assembly states (cycle times to the microsecond, ties by SeqNo)"
+            )),
         });
     }
     // `None`: too many to count, more than any guard.
     let remaining = plan.sequences_after(&selection.skip);
     let guard = BigUint::from(PROGRAM_GUARD);
     let beyond_guard = remaining.as_ref().is_none_or(|r| r > &guard);
-    if selection.best.is_none() && selection.limit.is_none() && !selection.all && beyond_guard {
+    if selection.limit.is_none() && !selection.all && beyond_guard {
         return Err(Refused::TooMany {
             total: plan.sequence_count().cloned(),
             remaining,
         });
     }
-    let limit = match (selection.best, selection.limit) {
-        (Some(_), _) => PROGRAM_GUARD,
-        (None, Some(limit)) => limit,
-        (None, None) => u64::MAX,
-    };
+    let limit = selection.limit.unwrap_or(u64::MAX);
     let count = remaining.map_or(BigUint::from(limit), |r| r.min(BigUint::from(limit)));
-    let method = selection.best.map(|_| {
-        if beyond_guard {
-            format!("heuristic: the best of the first {PROGRAM_GUARD} programs in sequence order")
-        } else {
-            "exact: every feasible program compiled and timed".to_string()
-        }
-    });
     let count = u64::try_from(&count).unwrap_or(u64::MAX);
     let source = if count == 0 {
         Source::One(None)
@@ -137,8 +148,7 @@ pub fn choose(plan: &Plan, volumes: &[f64], selection: &Selection) -> Result<Cho
     };
     Ok(Choice {
         source,
-        method,
-        best: selection.best,
+        method: None,
         count,
     })
 }
@@ -161,10 +171,9 @@ pub enum Stopped<E> {
 }
 
 /// Compile the chosen programs on `threads` workers and hand each outcome to
-/// `take`, in SeqNo order; with `best`, the failures as they come and then the
-/// fastest programs, by cycle time (ties by SeqNo), at the end. `progress` is
+/// `take`, in the order chosen (SeqNo order, or fastest first). `progress` is
 /// told how many programs are compiled so far. At most a few outcomes per
-/// worker are held at once (all `best` of them with `--best`).
+/// worker are held at once.
 pub fn compile_all<E>(
     reprogrammer: &Reprogrammer,
     mut choice: Choice,
@@ -173,13 +182,11 @@ pub fn compile_all<E>(
     mut take: impl FnMut(Outcome) -> Result<(), E>,
 ) -> Result<(), Stopped<E>> {
     let threads = threads.max(1);
-    let best = choice.best;
     let source = Mutex::new((0u64, std::iter::from_fn(move || choice.next())));
     let stop = AtomicBool::new(false);
     let panicked = AtomicBool::new(false);
     let done = AtomicUsize::new(0);
     let (sender, receiver) = std::sync::mpsc::sync_channel::<(u64, Outcome)>(threads * 4);
-    let mut fastest = Fastest::new(best);
     let mut failed = None;
     std::thread::scope(|scope| {
         for _ in 0..threads {
@@ -229,11 +236,7 @@ pub fn compile_all<E>(
             pending.insert(index, outcome);
             while let Some(outcome) = pending.remove(&next) {
                 next += 1;
-                let handed = match fastest.keep(outcome) {
-                    Some(outcome) => take(outcome),
-                    None => Ok(()),
-                };
-                if let Err(e) = handed {
+                if let Err(e) = take(outcome) {
                     failed = Some(e);
                     stop.store(true, Ordering::Relaxed);
                     break;
@@ -247,79 +250,5 @@ pub fn compile_all<E>(
     if panicked.load(Ordering::Relaxed) {
         return Err(Stopped::Panicked);
     }
-    for outcome in fastest.into_sorted() {
-        take(outcome).map_err(Stopped::Taking)?;
-    }
     Ok(())
-}
-
-/// The `k` fastest programs seen so far (all outcomes pass through when no
-/// `k` is given; failures always do).
-struct Fastest {
-    k: Option<u32>,
-    heap: BinaryHeap<ByCycle>,
-}
-
-/// An outcome with a program, ordered by cycle time (to the microsecond,
-/// [`super::program::rank`]), then SeqNo.
-struct ByCycle(Outcome);
-
-impl ByCycle {
-    fn key(&self) -> (u64, &BigUint) {
-        let cycle = (self.0.result.as_ref()).map_or(u64::MAX, |p| super::program::rank(p.picos));
-        (cycle, &self.0.number)
-    }
-}
-
-impl PartialEq for ByCycle {
-    fn eq(&self, other: &ByCycle) -> bool {
-        self.cmp(other) == std::cmp::Ordering::Equal
-    }
-}
-
-impl Eq for ByCycle {}
-
-impl PartialOrd for ByCycle {
-    fn partial_cmp(&self, other: &ByCycle) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for ByCycle {
-    fn cmp(&self, other: &ByCycle) -> std::cmp::Ordering {
-        let ((a, m), (b, n)) = (self.key(), other.key());
-        a.cmp(&b).then_with(|| m.cmp(n))
-    }
-}
-
-impl Fastest {
-    fn new(k: Option<u32>) -> Fastest {
-        Fastest {
-            k,
-            heap: BinaryHeap::new(),
-        }
-    }
-
-    /// Keep `outcome` if it is among the fastest; what to hand over now.
-    fn keep(&mut self, outcome: Outcome) -> Option<Outcome> {
-        let Some(k) = self.k else {
-            return Some(outcome);
-        };
-        if outcome.result.is_err() {
-            return Some(outcome);
-        }
-        self.heap.push(ByCycle(outcome));
-        if self.heap.len() > k as usize {
-            self.heap.pop();
-        }
-        None
-    }
-
-    fn into_sorted(self) -> Vec<Outcome> {
-        self.heap
-            .into_sorted_vec()
-            .into_iter()
-            .map(|b| b.0)
-            .collect()
-    }
 }

@@ -1,0 +1,99 @@
+//! `asmc resequence --best K`, exactly: the K fastest programs of all the
+//! feasible ones, by dynamic programming over the assembly states
+//! ([`crate::plan::best`]). A state is the set of parts placed and where the
+//! task done last left the arm; the cost of a task is the time of its motion
+//! lowered from that state ([`Reprogrammer::run`], remembered), so that a
+//! program's cost is exactly the cycle time its own compile gives.
+
+use super::program::{Reprogrammer, rank};
+use crate::kin::ToolPose;
+use crate::plan::best::{self, Costs, Limits, TooLarge};
+use crate::plan::poset::Bits;
+use crate::traj::lower::Cell;
+
+/// The state a task leaves besides the parts placed: the task, and the
+/// joint values and tool pose it ends at (as bits, so that states compare
+/// exactly).
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct End {
+    last: Option<usize>,
+    q: Vec<u64>,
+    tool: [u64; 4],
+}
+
+impl End {
+    fn of(cell: &Cell) -> End {
+        let p = cell.tool.position;
+        End {
+            last: cell.last,
+            q: cell.q.iter().map(|x| x.to_bits()).collect(),
+            tool: [p[0], p[1], p[2], cell.tool.yaw].map(f64::to_bits),
+        }
+    }
+
+    /// The cell of this state with the tasks `done` (by taught index).
+    fn cell(&self, r: &Reprogrammer, done: impl Fn(usize) -> bool) -> Cell {
+        let tasks = &r.model().program.tasks;
+        let mut placed = vec![false; r.model().parts.len()];
+        for (t, task) in tasks.iter().enumerate() {
+            placed[task.part.0] = done(t);
+        }
+        let [x, y, z, yaw] = self.tool.map(f64::from_bits);
+        Cell {
+            placed,
+            q: self.q.iter().map(|&b| f64::from_bits(b)).collect(),
+            tool: ToolPose {
+                position: [x, y, z],
+                yaw,
+            },
+            last: self.last,
+        }
+    }
+}
+
+/// Task times as the optimiser's costs, in picoseconds.
+struct Times<'r, 'a>(&'r Reprogrammer<'a>);
+
+impl Costs for Times<'_, '_> {
+    type Tag = End;
+
+    fn start(&self) -> End {
+        End::of(&Cell::start(self.0.model()))
+    }
+
+    fn step<B: Bits>(&self, done: &B, tag: &End, next: usize) -> Option<(u64, End)> {
+        let cell = tag.cell(self.0, |t| done.contains(t));
+        let run = self.0.run(Some(next), &cell)?;
+        Some((run.picos, End::of(&run.end)))
+    }
+
+    fn finish(&self, tag: &End) -> Option<u64> {
+        let cell = tag.cell(self.0, |_| true);
+        self.0.run(None, &cell).map(|run| run.picos)
+    }
+}
+
+/// The `k` fastest feasible orders (cost in picoseconds, order), by
+/// [`rank`] (the cycle time to the microsecond), ties by SeqNo (the
+/// lexicographic order). Orders the same to the microsecond are ranked by
+/// SeqNo, so the optimiser is asked for more until the orders beyond the
+/// `k`-th are slower to the microsecond (or there are no more).
+pub fn fastest(r: &Reprogrammer, k: usize) -> Result<Vec<(u64, Vec<usize>)>, TooLarge> {
+    let limits = Limits {
+        threads: super::workers(),
+        ..Limits::default()
+    };
+    let mut asked = k + 16;
+    loop {
+        let mut found = best::best(&r.plan().poset, &Times(r), asked, &limits)?.sequences;
+        let exhausted = found.len() < asked;
+        let beyond = found.last().map(|(c, _)| rank(*c));
+        found.sort_by(|(a, s), (b, t)| rank(*a).cmp(&rank(*b)).then_with(|| s.cmp(t)));
+        found.truncate(k);
+        let kth = found.last().map(|(c, _)| rank(*c));
+        if exhausted || beyond > kth {
+            return Ok(found);
+        }
+        asked *= 2;
+    }
+}
