@@ -514,9 +514,13 @@ fn resequence_lists_sequences_the_robot_cannot_do_and_writes_the_others() {
         ],
         None,
     );
+    // A partial result: status 3, the failures named.
+    assert!(
+        String::from_utf8_lossy(&run.stderr).contains("1 of the chosen sequences cannot be done")
+    );
     assert_eq!(
         run.status.code(),
-        Some(0),
+        Some(3),
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
@@ -709,4 +713,37 @@ fn above_forty_parts_the_plan_gives_the_matrices_size_unless_asked() {
         None,
     );
     assert_eq!(String::from_utf8_lossy(&seq.stdout).lines().count(), 3);
+}
+
+#[test]
+fn sop_solves_tsplib_instances_exactly() {
+    // ESC07: the published optimum 2125, and the five cheapest orders.
+    let out = asmc(&["sop", "tests/data/sop/ESC07.sop"], None);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        "2125  1 2 5 3 8 7 6 4 9\n"
+    );
+    let out = asmc(&["sop", "tests/data/sop/ESC07.sop", "--best", "5"], None);
+    let costs: Vec<u64> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .next()
+                .expect("a cost")
+                .parse()
+                .expect("a number")
+        })
+        .collect();
+    assert_eq!(costs.len(), 5);
+    assert_eq!(costs[0], 2125);
+    assert!(costs.windows(2).all(|w| w[0] <= w[1]));
+    // A file that is not an instance is refused, with what is wrong.
+    let out = asmc(&["sop", "examples/sample4.asm"], None);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("is not a TSPLIB sequential ordering problem: no DIMENSION"),
+        "{err}"
+    );
 }

@@ -123,6 +123,19 @@ pub enum Command {
         #[arg(long, value_enum, conflicts_with_all = ["limit", "skip", "all"])]
         order: Option<Rule>,
     },
+    /// Solve a TSPLIB sequential ordering problem exactly.
+    ///
+    /// The optimiser of `resequence --best` on a public benchmark: the
+    /// cheapest orders of the nodes (an asymmetric travelling salesman path
+    /// under precedence constraints), by dynamic programming over the
+    /// downsets. Prints each order's cost and its nodes (numbered from 1).
+    Sop {
+        /// The `.sop` file, or `-` for standard input.
+        file: String,
+        /// How many of the cheapest orders to print.
+        #[arg(long, value_name = "K", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        best: u32,
+    },
     /// Draw pictures of a program into a directory.
     ///
     /// Writes the constraint graph (`cg.dot`, `cg.svg`), the feasible assembly

@@ -21,6 +21,7 @@ mod fmt;
 mod plan;
 mod render;
 mod resequence;
+mod sop;
 
 pub use args::{Cli, Command, Dot, Emit, Format, Rule};
 use plan::PlanOutput;
@@ -33,6 +34,7 @@ pub fn run(command: Command) -> ExitCode {
         Command::Check { file, format } => check::check(&file, format),
         Command::Fmt { file, check, write } => fmt::fmt(&file, check, write),
         Command::Render { file, output } => render::render(&file, &output),
+        Command::Sop { file, best } => sop::sop(&file, best),
         Command::Resequence {
             file,
             output,

@@ -95,8 +95,8 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
     if interactive {
         say!();
     }
-    let written = match run {
-        Ok(written) => written,
+    let (written, failures) = match run {
+        Ok(counts) => counts,
         // A worker that panicked has been reported by the hook; nothing is written.
         Err(Stopped::Panicked) => return ExitCode::from(101),
         Err(Stopped::Taking(e)) => return unwritten(e),
@@ -110,8 +110,19 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         dir.display(),
         method.map_or(String::new(), |m| format!(" ({m})"))
     );
+    if failures > 0 {
+        say!(
+            "error: {failures} of the chosen sequences cannot be done by this robot (listed in index.txt); the others are written"
+        );
+        return ExitCode::from(PARTIAL);
+    }
     ExitCode::SUCCESS
 }
+
+/// The exit status of a run that wrote some programs, not all it chose: the
+/// sequences the robot cannot do are listed in `index.txt`. Distinct from 1
+/// (nothing written) so that a script can tell a partial result.
+pub(super) const PARTIAL: u8 = 3;
 
 /// Say why no program is written.
 fn refuse(refused: Refused) -> ExitCode {

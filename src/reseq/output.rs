@@ -134,7 +134,8 @@ impl Index {
 /// Compile the chosen programs on `threads` workers and add each to `out` as
 /// it comes, in SeqNo order (the fastest last with `--best`), then
 /// `index.txt`; `failed` is shown each sequence the robot cannot do. Returns
-/// how many programs were written; `out` is left to commit.
+/// how many programs were written and how many sequences could not be
+/// compiled; `out` is left to commit.
 pub fn write_programs(
     reprogrammer: &Reprogrammer,
     plan: &Plan,
@@ -143,8 +144,9 @@ pub fn write_programs(
     progress: &(dyn Fn(usize) + Sync),
     out: &mut OutputDir,
     mut failed: impl FnMut(&Outcome, &Failure),
-) -> Result<usize, Stopped<WriteError>> {
+) -> Result<(usize, usize), Stopped<WriteError>> {
     let names = ProgramNames::new(plan.sequence_count(), choice.count);
+    let mut failures = 0usize;
     let mut index = Index::new(choice.method.as_deref());
     let mut written = 0usize;
     compile_all(reprogrammer, choice, threads, progress, |outcome| {
@@ -155,6 +157,7 @@ pub fn write_programs(
                 written += 1;
             }
             Err(failure) => {
+                failures += 1;
                 failed(&outcome, failure);
                 index.failure(plan, &outcome.number, &outcome.order, failure);
             }
@@ -163,7 +166,7 @@ pub fn write_programs(
     })?;
     out.add("index.txt", index.text().as_bytes())
         .map_err(Stopped::Taking)?;
-    Ok(written)
+    Ok((written, failures))
 }
 
 #[cfg(test)]
