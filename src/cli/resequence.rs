@@ -58,25 +58,29 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         best: options.best,
         larger_first: options.order == Some(Rule::LargerFirst),
     };
-    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
-    let choice = match reseq::choose(&reprogrammer, &selection) {
-        Ok(choice) => choice,
-        Err(refused) => return refuse(refused),
-    };
-    let method = choice.method.clone();
-    // Check, compile and time every chosen program, on every core.
-    let interactive = std::io::stderr().is_terminal();
-    let progress = |n: usize| {
-        if interactive && n.is_multiple_of(10) {
-            let _ = write!(std::io::stderr(), "\r  {n} programs checked and compiled");
-        }
-    };
     // The directory is claimed (locked, and checked to be replaceable) before
     // any work; the programs go into it as they come.
     let mut out = match crate::io::OutputDir::create(dir, "resequence") {
         Ok(out) => out,
         Err(e) => return unwritten(e),
     };
+    let interactive = std::io::stderr().is_terminal();
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let searching = bar(interactive, None);
+    if let Some(k) = options.best {
+        searching.set_message(format!("finding the {k} fastest of {total} programs"));
+        searching.enable_steady_tick(std::time::Duration::from_millis(120));
+    }
+    let chosen = reseq::choose(&reprogrammer, &selection);
+    searching.finish_and_clear();
+    let choice = match chosen {
+        Ok(choice) => choice,
+        Err(refused) => return refuse(refused),
+    };
+    let method = choice.method.clone();
+    // Check, compile and time every chosen program, on every core.
+    let compiling = bar(interactive, Some(choice.count));
+    let progress = |n: usize| compiling.set_position(n as u64);
     let threads = reseq::workers();
     let run = reseq::write_programs(
         &reprogrammer,
@@ -92,9 +96,7 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
             let _ = std::io::stderr().write_all(drawn.as_bytes());
         },
     );
-    if interactive {
-        say!();
-    }
+    compiling.finish_and_clear();
     let (written, failures) = match run {
         Ok(counts) => counts,
         // A worker that panicked has been reported by the hook; nothing is written.
@@ -123,6 +125,26 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
 /// sequences the robot cannot do are listed in `index.txt`. Distinct from 1
 /// (nothing written) so that a script can tell a partial result.
 pub(super) const PARTIAL: u8 = 3;
+
+/// A progress bar of `count` programs (a spinner without), on standard
+/// error when it is a terminal; nothing otherwise.
+fn bar(interactive: bool, count: Option<u64>) -> indicatif::ProgressBar {
+    if !interactive {
+        return indicatif::ProgressBar::hidden();
+    }
+    match count {
+        Some(n) => {
+            let bar = indicatif::ProgressBar::new(n);
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "  {bar:40} {pos}/{len} programs checked and compiled ({eta} left)",
+            ) {
+                bar.set_style(style);
+            }
+            bar
+        }
+        None => indicatif::ProgressBar::new_spinner(),
+    }
+}
 
 /// Say why no program is written.
 fn refuse(refused: Refused) -> ExitCode {
