@@ -715,3 +715,61 @@ fn resequence_all_streams_its_programs() {
     assert!(run.timed_out, "still running after 4 s: {}", run.excerpt());
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn brick_walls_of_50_200_and_1000_list_and_resequence_what_they_produce() {
+    // `--limit`, `--skip` and resequencing cost what they produce: a wall of
+    // 44 bricks ran out of 1.2 GB and 30 s counting completions below every
+    // choice; from 300 bricks the program files were named with 700 digits.
+    for n in [50, 200, 1000] {
+        let source = common::brick_wall(n);
+        let run = hostile(
+            &format!("wall{n}_list"),
+            &source,
+            &["plan", "--sequences", "--limit", "10"],
+        );
+        run.assert_clean();
+        assert_eq!(run.stdout.lines().count(), 10, "{n} bricks");
+        let skip = "1000000000000000000000000000000";
+        let run = hostile(
+            &format!("wall{n}_skip"),
+            &source,
+            &["plan", "--sequences", "--skip", skip, "--limit", "3"],
+        );
+        run.assert_clean();
+        let lines: Vec<&str> = run.stdout.lines().collect();
+        assert_eq!(lines.len(), 3, "{n} bricks");
+        assert!(lines[0].starts_with(&format!("SeqNo : {skip}1 ").replace("01 ", "1 ")));
+    }
+    for (n, first) in [
+        (50, "seq-000000000000000000000000000000000000001.asm"),
+        (200, "prog-0001.asm"),
+    ] {
+        let out = scratch(&format!("wall{n}_out")).with_extension("");
+        let dir = out.to_str().expect("UTF-8");
+        let run = hostile(
+            &format!("wall{n}_reseq"),
+            &common::brick_wall(n),
+            &["resequence", "-o", dir, "--limit", "10"],
+        );
+        run.assert_clean();
+        assert!(run.stderr.contains("10 of "), "{}", run.excerpt());
+        assert!(out.join(first).exists(), "{n} bricks: {first}");
+        // An exact --best over 232 576 sets of bricks placed is refused at once.
+        if n == 50 {
+            let run = hostile(
+                "wall50_best",
+                &common::brick_wall(n),
+                &["resequence", "-o", dir, "--best", "1"],
+            );
+            assert_eq!(run.status.code(), Some(1));
+            assert!(
+                run.stderr
+                    .contains("this program has 232576, more than 10000"),
+                "{}",
+                run.excerpt()
+            );
+        }
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}

@@ -167,13 +167,23 @@ fn refuse(refused: Refused) -> ExitCode {
         Refused::TooWide(parts) => say!(
             "error: a piece of {parts} parts is too wide to count, so `--skip` cannot jump to its sequences"
         ),
-        Refused::TooLarge(t) => {
-            say!(
-                "error: the assembly states of `--best` would take {} MB at {} parts placed, more than the {} MB allowed",
-                t.bytes >> 20,
-                t.level,
-                t.limit >> 20
-            );
+        Refused::TooLarge(too_many) => {
+            match too_many {
+                reseq::TooMany::Memory(t) => say!(
+                    "error: the assembly states of `--best` would take {} MB at {} parts placed, more than the {} MB allowed",
+                    t.bytes >> 20,
+                    t.level,
+                    t.limit >> 20
+                ),
+                reseq::TooMany::Downsets(downsets) => say!(
+                    "error: `--best` searches every set of parts placed; this program has {}, more than {}",
+                    downsets.map_or("too many to count".into(), |d| crate::reseq::amount(&d)),
+                    reseq::MAX_DOWNSETS
+                ),
+                reseq::TooMany::Lowerings(most) => say!(
+                    "error: `--best` would lower more than {most} task motions over the assembly states of this program"
+                ),
+            }
             say!(
                 "  help: choose a window with `--limit N` (and `--skip K`) and compare its cycle times in index.txt"
             );

@@ -752,9 +752,58 @@ pub fn completions(poset: &Poset, placed: impl Fn(usize) -> bool) -> Result<BigU
     count_order(&poset.restrict(&rest), &mut largest).map(|(sequences, _)| sequences)
 }
 
+/// Whether the sequences that complete a downset are surely more than
+/// `than`, by a lower bound that costs O(n + e): the elements not `placed`
+/// taken layer by layer (by their height among themselves) in any order
+/// within each layer are sequences, so there are at least the product of
+/// the layers' factorials. `--skip` descends through the first choices of
+/// a large order on this alone, counting exactly only near the end, where
+/// what is left is small.
+pub fn completions_exceed(poset: &Poset, placed: impl Fn(usize) -> bool, than: &BigUint) -> bool {
+    let mut height = vec![0usize; poset.len()];
+    let mut layers: Vec<u64> = Vec::new();
+    for x in topological_order(poset) {
+        if placed(x) {
+            continue;
+        }
+        let h = poset.preds[x]
+            .iter()
+            .filter(|&&p| !placed(p))
+            .map(|&p| height[p] + 1)
+            .max()
+            .unwrap_or(0);
+        height[x] = h;
+        if layers.len() <= h {
+            layers.resize(h + 1, 0);
+        }
+        layers[h] += 1;
+    }
+    let mut bound = BigUint::one();
+    for size in layers {
+        for k in 2..=size {
+            bound *= k;
+            if &bound > than {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn layers_bound_the_completions_from_below() {
+        // sample4 (P1, P2 < P3; P2 < P4): 5 sequences; layers {P1, P2}, {P3, P4}: 2!·2! = 4.
+        let p = Poset::new(4, &[(0, 2), (1, 2), (1, 3)]);
+        assert!(completions_exceed(&p, |_| false, &BigUint::from(3u32)));
+        assert!(!completions_exceed(&p, |_| false, &BigUint::from(4u32)));
+        // P2 placed: P1, P4 free and P3 after P1: 3 sequences; layers {P1, P4}, {P3}: 2.
+        assert!(completions_exceed(&p, |x| x == 1, &BigUint::from(1u32)));
+        assert!(!completions_exceed(&p, |x| x == 1, &BigUint::from(2u32)));
+    }
 
     #[test]
     fn binomials() {

@@ -2,7 +2,7 @@
 //! index (the order of the thesis' Appendix A: sequence 1 is the taught
 //! order), in memory linear in the number of parts.
 
-use super::count::{TooWide, completions};
+use super::count::{TooWide, completions, completions_exceed};
 use super::poset::{Bits, Poset, Wide, successors};
 use num_bigint::BigUint;
 
@@ -79,13 +79,19 @@ impl<B: Bits> Extensions<B> {
             };
             tried = Some(x);
             walk.placed.insert(x);
-            let below = completions(poset, |y| walk.placed.contains(y))?;
+            // Surely more below than left to skip: no need to count them.
+            let more = completions_exceed(poset, |y| walk.placed.contains(y), &left);
+            let below = match more {
+                true => None,
+                false => Some(completions(poset, |y| walk.placed.contains(y))?),
+            };
             walk.placed.remove(x);
-            if left < below {
-                walk.place(x);
-                tried = None;
-            } else {
-                left -= below;
+            match below {
+                Some(below) if left >= below => left -= below,
+                _ => {
+                    walk.place(x);
+                    tried = None;
+                }
             }
         }
         walk.descend(tried);

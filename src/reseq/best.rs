@@ -51,25 +51,68 @@ impl End {
     }
 }
 
-/// Task times as the optimiser's costs, in picoseconds.
-struct Times<'r, 'a>(&'r Reprogrammer<'a>);
+/// The most task motions `--best` lowers (each a millisecond or a few): the
+/// pendulum needs 389, worst7's seven free parts 1 358; a search that needs
+/// more is stopped rather than left to run for many minutes.
+pub const MAX_LOWERINGS: usize = 20_000;
+
+/// The most downsets (sets of parts placed) `--best` searches, each with a
+/// state per place the arm can be left: more are refused before the
+/// search (a wall of 50 bricks has 232 576; 100 000 lowerings of it took
+/// 7 minutes).
+pub const MAX_DOWNSETS: u32 = 10_000;
+
+/// Why `--best` is not found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TooMany {
+    /// The states would not fit in memory.
+    Memory(TooLarge),
+    /// More than [`MAX_LOWERINGS`] task motions would be lowered.
+    Lowerings(usize),
+    /// The order has more than [`MAX_DOWNSETS`] downsets (or too many to count).
+    Downsets(Option<num_bigint::BigUint>),
+}
+
+/// Task times as the optimiser's costs, in picoseconds; past the budget of
+/// lowerings every step is refused (the search then ends at once, and its
+/// answer is not used).
+struct Times<'r, 'a> {
+    r: &'r Reprogrammer<'a>,
+    over: std::sync::atomic::AtomicBool,
+}
+
+impl Times<'_, '_> {
+    fn over(&self) -> bool {
+        use std::sync::atomic::Ordering;
+        if self.r.lowerings() > MAX_LOWERINGS {
+            self.over.store(true, Ordering::Relaxed);
+        }
+        self.over.load(Ordering::Relaxed)
+    }
+}
 
 impl Costs for Times<'_, '_> {
     type Tag = End;
 
     fn start(&self) -> End {
-        End::of(&Cell::start(self.0.model()))
+        End::of(&Cell::start(self.r.model()))
     }
 
     fn step<B: Bits>(&self, done: &B, tag: &End, next: usize) -> Option<(u64, End)> {
-        let cell = tag.cell(self.0, |t| done.contains(t));
-        let run = self.0.run(Some(next), &cell)?;
+        if self.over() {
+            return None;
+        }
+        let cell = tag.cell(self.r, |t| done.contains(t));
+        let run = self.r.run(Some(next), &cell)?;
         Some((run.picos, End::of(&run.end)))
     }
 
     fn finish(&self, tag: &End) -> Option<u64> {
-        let cell = tag.cell(self.0, |_| true);
-        self.0.run(None, &cell).map(|run| run.picos)
+        if self.over() {
+            return None;
+        }
+        let cell = tag.cell(self.r, |_| true);
+        self.r.run(None, &cell).map(|run| run.picos)
     }
 }
 
@@ -78,14 +121,29 @@ impl Costs for Times<'_, '_> {
 /// lexicographic order). Orders the same to the microsecond are ranked by
 /// SeqNo, so the optimiser is asked for more until the orders beyond the
 /// `k`-th are slower to the microsecond (or there are no more).
-pub fn fastest(r: &Reprogrammer, k: usize) -> Result<Vec<(u64, Vec<usize>)>, TooLarge> {
+pub fn fastest(r: &Reprogrammer, k: usize) -> Result<Vec<(u64, Vec<usize>)>, TooMany> {
+    let downsets = r.plan().counts.as_ref().map(|c| c.downsets.clone());
+    if downsets
+        .as_ref()
+        .is_none_or(|d| *d > num_bigint::BigUint::from(MAX_DOWNSETS))
+    {
+        return Err(TooMany::Downsets(downsets));
+    }
     let limits = Limits {
         threads: super::workers(),
         ..Limits::default()
     };
+    let times = Times {
+        r,
+        over: Default::default(),
+    };
     let mut asked = k + 16;
     loop {
-        let mut found = best::best(&r.plan().poset, &Times(r), asked, &limits)?.sequences;
+        let found = best::best(&r.plan().poset, &times, asked, &limits);
+        if times.over() {
+            return Err(TooMany::Lowerings(MAX_LOWERINGS));
+        }
+        let mut found = found.map_err(TooMany::Memory)?.sequences;
         let exhausted = found.len() < asked;
         let beyond = found.last().map(|(c, _)| rank(*c));
         found.sort_by(|(a, s), (b, t)| rank(*a).cmp(&rank(*b)).then_with(|| s.cmp(t)));

@@ -20,7 +20,7 @@ mod output;
 mod program;
 mod run;
 
-pub use best::fastest;
+pub use best::{MAX_DOWNSETS, MAX_LOWERINGS, TooMany, fastest};
 pub use output::{Index, ProgramNames, amount, volumes, workers, write_programs};
 pub use program::{
     Failure, Program, Reprogrammer, Run, larger_first, picos, program, rank, reordered,

@@ -113,6 +113,8 @@ pub struct Reprogrammer<'a> {
     model: &'a Model,
     lowering: Lowering<'a>,
     memo: Mutex<HashMap<Key, Option<Arc<Run>>>>,
+    /// How many task motions were lowered (not found remembered).
+    lowered: std::sync::atomic::AtomicUsize,
 }
 
 /// The most task motions remembered (each a few hundred bytes): past it the
@@ -165,6 +167,7 @@ impl<'a> Reprogrammer<'a> {
             model,
             lowering: Lowering::new(model, scene),
             memo: Mutex::new(HashMap::new()),
+            lowered: Default::default(),
         }
     }
 
@@ -174,6 +177,11 @@ impl<'a> Reprogrammer<'a> {
 
     pub fn plan(&self) -> &'a Plan {
         self.plan
+    }
+
+    /// How many task motions were lowered so far (each once from a cell).
+    pub fn lowerings(&self) -> usize {
+        self.lowered.load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// The program of the tasks in `order`; `number` its sequence number.
@@ -222,6 +230,8 @@ impl<'a> Reprogrammer<'a> {
         if let Some(run) = self.lock().get(&key) {
             return run.clone();
         }
+        self.lowered
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let run = self.lowered(task, cell).map(Arc::new);
         let mut memo = self.lock();
         if memo.len() >= MEMO_LIMIT {

@@ -42,8 +42,8 @@ pub enum Refused {
     /// The order is too wide to count (its largest piece has this many
     /// parts), so the sequences before the skip cannot be jumped.
     TooWide(usize),
-    /// The assembly states of an exact `--best` would not fit in memory.
-    TooLarge(crate::plan::best::TooLarge),
+    /// The assembly states of an exact `--best` are too many to search.
+    TooLarge(super::best::TooMany),
 }
 
 /// The sequences chosen, produced one at a time as `(SeqNo, order)`.

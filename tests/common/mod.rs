@@ -32,3 +32,67 @@ pub fn free_parts(n: usize) -> String {
         "units mm deg\n\n{parts}\nworkcell Cell {{\n  table Table = box(1600, 1600, 20) @ translate(-800, -800, -20)\n  robot Arm cylindrical {{\n    d1 600\n    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2\n    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2\n    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2\n    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2\n  }}\n  gripper Grip opening 0..130 actuation 0.2 s\n{stocks}  home theta1 0, a2 300, d3 0, roll 0\n}}\n\nprogram Free on Cell {{\n{tasks}}}\n"
     )
 }
+
+/// A brick wall of `n` bricks (40 × 16 × 10 mm) in running bond, rows of
+/// ten and nine: each brick of a row above on the two below it (the end
+/// ones on one), row 0 on the table; in stock on a grid the thesis robot
+/// reaches (the places are reused past 219 bricks: a wall that large is
+/// for planning, not compiling).
+#[allow(dead_code)]
+pub fn brick_wall(n: usize) -> String {
+    let mut slots: Vec<(i32, i32)> = Vec::new();
+    for r in 0..17 {
+        for c in 0..10 {
+            let (x, y) = (-160 - 50 * c, -330 + 40 * r);
+            if f64::from(y + 8).atan2(f64::from(x + 20)).to_degrees().abs() < 160.0 {
+                slots.push((x, y));
+            }
+        }
+    }
+    for (y0, dy) in [(120, 40), (-136, -40)] {
+        for r in 0..6 {
+            for c in 0..10 {
+                let (x, y): (i32, i32) = (150 + 50 * c, y0 + dy * r);
+                let far = if dy > 0 { y + 16 } else { y };
+                if (x + 40).pow(2) + far.pow(2) < 690 * 690 {
+                    slots.push((x, y));
+                }
+            }
+        }
+    }
+    let (mut parts, mut stocks, mut tasks) = (String::new(), String::new(), String::new());
+    let name = |row: usize, k: usize| format!("B{row}_{k}");
+    let mut i = 0;
+    let mut row = 0;
+    while i < n {
+        let bricks = if row % 2 == 0 { 10 } else { 9 };
+        for k in 0..bricks {
+            if i == n {
+                break;
+            }
+            let x = 200 + 40 * k + if row % 2 == 0 { 0 } else { 20 };
+            let (sx, sy) = slots[i % slots.len()];
+            parts.push_str(&format!("part {} = box(40, 16, 10)\n", name(row, k)));
+            stocks.push_str(&format!("  stock {} at ({sx}, {sy}, 0)\n", name(row, k)));
+            let below: Vec<String> = match row {
+                0 => vec!["Table".into()],
+                _ if row % 2 == 1 => vec![name(row - 1, k), name(row - 1, k + 1)],
+                // A row of ten on the nine below: the end bricks on one.
+                _ => (k.saturating_sub(1)..=k.min(8))
+                    .map(|j| name(row - 1, j))
+                    .collect(),
+            };
+            tasks.push_str(&format!(
+                "  T{i} {{\n    pick {0}\n    place {0} on {1} at ({x}, -8, {2})\n  }}\n",
+                name(row, k),
+                below.join(", "),
+                10 * row
+            ));
+            i += 1;
+        }
+        row += 1;
+    }
+    format!(
+        "units mm deg\n\n{parts}\nworkcell Cell {{\n  table Table = box(1600, 1600, 20) @ translate(-800, -800, -20)\n  robot Arm cylindrical {{\n    d1 600\n    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2\n    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2\n    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2\n    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2\n  }}\n  gripper Grip opening 0..130 actuation 0.2 s\n{stocks}  home theta1 0, a2 300, d3 0, roll 0\n}}\n\nprogram Wall on Cell {{\n{tasks}}}\n"
+    )
+}
