@@ -55,19 +55,7 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
         match crate::traj::lower(&model, &scene) {
             Ok(compiled) => {
                 let cycle = compiled.trajectory.duration();
-                let planned: Vec<String> = compiled
-                    .detours
-                    .iter()
-                    .map(|d| {
-                        format!(
-                            "`{}` would meet `{}` (`{}`); compiled as a path around it, {} waypoints",
-                            compiled.trajectory.steps[d.step].label,
-                            d.hit.other,
-                            d.hit.what,
-                            d.waypoints.len()
-                        )
-                    })
-                    .collect();
+                let planned = planned(&compiled.trajectory.steps, &compiled.detours);
                 let header = header(plan, order, number, cycle, &dropped, &planned);
                 let mut with_header = file.clone();
                 prepend_comments(&mut with_header, header);
@@ -253,7 +241,7 @@ impl<'a> Reprogrammer<'a> {
             return piece.failure.is_none().then(|| Run {
                 seconds: piece.duration,
                 picos: picos(piece.duration),
-                planned: planned(&piece),
+                planned: planned(&piece.steps, &piece.detours),
                 end: piece.end,
                 dropped: Vec::new(),
             });
@@ -266,7 +254,7 @@ impl<'a> Reprogrammer<'a> {
                 return Some(Run {
                     seconds: piece.duration,
                     picos: picos(piece.duration),
-                    planned: planned(&piece),
+                    planned: planned(&piece.steps, &piece.detours),
                     end: piece.end,
                     dropped,
                 });
@@ -316,15 +304,18 @@ pub fn rank(picos: u64) -> u64 {
     picos.saturating_add(500_000) / 1_000_000
 }
 
-/// The header's line for each path planned around an obstacle in a piece.
-fn planned(piece: &crate::traj::lower::Piece) -> Vec<String> {
-    piece
-        .detours
+/// The header's line for each path planned around an obstacle (`detours`
+/// of `steps`).
+fn planned(
+    steps: &[crate::traj::steps::Step],
+    detours: &[crate::traj::lower::Detour],
+) -> Vec<String> {
+    detours
         .iter()
         .map(|d| {
             format!(
                 "`{}` would meet `{}` (`{}`); compiled as a path around it, {} waypoints",
-                piece.steps[d.step].label,
+                steps[d.step].label,
                 d.hit.other,
                 d.hit.what,
                 d.waypoints.len()
