@@ -96,7 +96,7 @@ pub fn plan(
     planned(file).map(|(model, _, plan, diagnostics)| (model, plan, diagnostics))
 }
 
-/// [`plan`], with the scene.
+/// [`plan()`], with the scene.
 pub fn planned(
     file: &SourceFile,
 ) -> Result<(sema::Model, geom::Scene, plan::Plan, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>> {
