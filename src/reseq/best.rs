@@ -129,8 +129,12 @@ pub fn fastest(r: &Reprogrammer, k: usize) -> Result<Vec<(u64, Vec<usize>)>, Too
     {
         return Err(TooMany::Downsets(downsets));
     }
+    // No beam: with no lower bound of the time still to come its upper
+    // bound prunes nothing, and it runs on one thread, where the exact
+    // sweep lowers the tasks of a level on every core.
     let limits = Limits {
         threads: super::workers(),
+        beam: 0,
         ..Limits::default()
     };
     let times = Times {
