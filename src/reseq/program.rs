@@ -105,9 +105,10 @@ pub struct Reprogrammer<'a> {
     lowered: std::sync::atomic::AtomicUsize,
 }
 
-/// The most task motions remembered (each a few hundred bytes): past it the
-/// memory is cleared and filled again.
-const MEMO_LIMIT: usize = 200_000;
+/// The memory the remembered task motions may take, by estimate (a key and
+/// an end cell hold a bit and a flag per part, a few hundred bytes besides):
+/// past it the memory is cleared and filled again.
+const MEMO_BYTES: usize = 256 << 20;
 
 /// What a task's motion depends on: the task (`None`: the return home), the
 /// parts placed, the joint values and the tool pose it starts from, and (for
@@ -115,7 +116,8 @@ const MEMO_LIMIT: usize = 200_000;
 #[derive(Clone, PartialEq, Eq, Hash)]
 struct Key {
     task: Option<usize>,
-    placed: Vec<bool>,
+    /// The parts placed, 64 a word.
+    placed: Vec<u64>,
     q: Vec<u64>,
     tool: [u64; 4],
     last: Option<usize>,
@@ -126,7 +128,11 @@ impl Key {
         let p = cell.tool.position;
         Key {
             task,
-            placed: cell.placed.clone(),
+            placed: cell
+                .placed
+                .chunks(64)
+                .map(|c| c.iter().rev().fold(0u64, |w, &p| w << 1 | u64::from(p)))
+                .collect(),
             q: cell.q.iter().map(|x| x.to_bits()).collect(),
             tool: [p[0], p[1], p[2], cell.tool.yaw].map(f64::to_bits),
             last: if task.is_none() { cell.last } else { None },
@@ -222,7 +228,8 @@ impl<'a> Reprogrammer<'a> {
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let run = self.lowered(task, cell).map(Arc::new);
         let mut memo = self.lock();
-        if memo.len() >= MEMO_LIMIT {
+        let entry = 9 * self.model.parts.len() / 8 + 512;
+        if memo.len() >= (MEMO_BYTES / entry).max(1_000) {
             memo.clear();
         }
         memo.insert(key, run.clone());
