@@ -15,6 +15,10 @@ pub struct Sop {
     pub poset: Poset,
 }
 
+/// The largest weight read (2⁴⁰): a sum over a million nodes stays far inside
+/// the optimiser's 64-bit costs.
+pub const MAX_WEIGHT: i64 = 1 << 40;
+
 /// Why a file is not an SOP instance.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SopError(pub String);
@@ -40,7 +44,19 @@ impl Sop {
             }
         }
         let n = dimension.ok_or_else(|| SopError("no DIMENSION".into()))?;
-        let mut numbers: Vec<i64> = Vec::with_capacity(n * n + 1);
+        if n == 0 {
+            return Err(SopError("DIMENSION is 0: there are no nodes".into()));
+        }
+        // The weights must all be in the text: its length bounds what is reserved.
+        let cells = n
+            .checked_mul(n)
+            .filter(|&c| c <= text.len())
+            .ok_or_else(|| {
+                SopError(format!(
+                    "DIMENSION {n} needs {n} × {n} weights, more than the file holds"
+                ))
+            })?;
+        let mut numbers: Vec<i64> = Vec::with_capacity(cells + 1);
         for token in lines.flat_map(str::split_whitespace) {
             if token == "EOF" {
                 break;
@@ -59,6 +75,11 @@ impl Sop {
                 "expected {} weights, found {}",
                 n * n,
                 numbers.len()
+            )));
+        }
+        if let Some(w) = numbers.iter().find(|&&w| w < -1 || w > MAX_WEIGHT) {
+            return Err(SopError(format!(
+                "a weight of {w}: weights are 0 to {MAX_WEIGHT}, and −1 for “after”"
             )));
         }
         let cost: Vec<Vec<i64>> = numbers.chunks(n).map(<[i64]>::to_vec).collect();
