@@ -77,7 +77,7 @@ impl Sop {
                 numbers.len()
             )));
         }
-        if let Some(w) = numbers.iter().find(|&&w| w < -1 || w > MAX_WEIGHT) {
+        if let Some(w) = numbers.iter().find(|&&w| !(-1..=MAX_WEIGHT).contains(&w)) {
             return Err(SopError(format!(
                 "a weight of {w}: weights are 0 to {MAX_WEIGHT}, and −1 for “after”"
             )));
