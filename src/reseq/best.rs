@@ -5,51 +5,10 @@
 //! lowered from that state ([`Reprogrammer::run`], remembered), so that a
 //! program's cost is exactly the cycle time its own compile gives.
 
-use super::program::{Reprogrammer, rank};
-use crate::kin::ToolPose;
+use super::program::{End, Reprogrammer, rank};
 use crate::plan::best::{self, Costs, Limits, TooLarge};
 use crate::plan::poset::Bits;
 use crate::traj::lower::Cell;
-
-/// The state a task leaves besides the parts placed: the task, and the
-/// joint values and tool pose it ends at (as bits, so that states compare
-/// exactly).
-#[derive(Clone, PartialEq, Eq, Hash)]
-pub struct End {
-    last: Option<usize>,
-    q: Vec<u64>,
-    tool: [u64; 4],
-}
-
-impl End {
-    fn of(cell: &Cell) -> End {
-        let p = cell.tool.position;
-        End {
-            last: cell.last,
-            q: cell.q.iter().map(|x| x.to_bits()).collect(),
-            tool: [p[0], p[1], p[2], cell.tool.yaw].map(f64::to_bits),
-        }
-    }
-
-    /// The cell of this state with the tasks `done` (by taught index).
-    fn cell(&self, r: &Reprogrammer, done: impl Fn(usize) -> bool) -> Cell {
-        let tasks = &r.model().program.tasks;
-        let mut placed = vec![false; r.model().parts.len()];
-        for (t, task) in tasks.iter().enumerate() {
-            placed[task.part.0] = done(t);
-        }
-        let [x, y, z, yaw] = self.tool.map(f64::from_bits);
-        Cell {
-            placed,
-            q: self.q.iter().map(|&b| f64::from_bits(b)).collect(),
-            tool: ToolPose {
-                position: [x, y, z],
-                yaw,
-            },
-            last: self.last,
-        }
-    }
-}
 
 /// The most task motions `--best` lowers (each a millisecond or a few): the
 /// pendulum needs 389, worst7's seven free parts 1 358; a search that needs
@@ -102,7 +61,7 @@ impl Costs for Times<'_, '_> {
         if self.over() {
             return None;
         }
-        let cell = tag.cell(self.r, |t| done.contains(t));
+        let cell = tag.cell(self.r.model(), |t| done.contains(t));
         let run = self.r.run(Some(next), &cell)?;
         Some((run.picos, End::of(&run.end)))
     }
@@ -111,7 +70,7 @@ impl Costs for Times<'_, '_> {
         if self.over() {
             return None;
         }
-        let cell = tag.cell(self.r, |_| true);
+        let cell = tag.cell(self.r.model(), |_| true);
         self.r.run(None, &cell).map(|run| run.picos)
     }
 }

@@ -118,14 +118,16 @@ struct Key {
     task: Option<usize>,
     /// The parts placed, 64 a word.
     placed: Vec<u64>,
-    q: Vec<u64>,
-    tool: [u64; 4],
-    last: Option<usize>,
+    end: End,
 }
 
 impl Key {
     fn new(task: Option<usize>, cell: &Cell) -> Key {
-        let p = cell.tool.position;
+        let mut end = End::of(cell);
+        // Only the return home depends on the task before.
+        if task.is_some() {
+            end.last = None;
+        }
         Key {
             task,
             placed: cell
@@ -133,9 +135,46 @@ impl Key {
                 .chunks(64)
                 .map(|c| c.iter().rev().fold(0u64, |w, &p| w << 1 | u64::from(p)))
                 .collect(),
+            end,
+        }
+    }
+}
+
+/// Where a task leaves the cell besides the parts placed: the task, and
+/// the joint values and tool pose it ends at, as bits, so that states
+/// compare exactly (the memory's keys, the optimiser's states).
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct End {
+    pub last: Option<usize>,
+    q: Vec<u64>,
+    tool: [u64; 4],
+}
+
+impl End {
+    pub fn of(cell: &Cell) -> End {
+        let p = cell.tool.position;
+        End {
+            last: cell.last,
             q: cell.q.iter().map(|x| x.to_bits()).collect(),
             tool: [p[0], p[1], p[2], cell.tool.yaw].map(f64::to_bits),
-            last: if task.is_none() { cell.last } else { None },
+        }
+    }
+
+    /// The cell of this state with the tasks `done` (by taught index).
+    pub fn cell(&self, model: &Model, done: impl Fn(usize) -> bool) -> Cell {
+        let mut placed = vec![false; model.parts.len()];
+        for (t, task) in model.program.tasks.iter().enumerate() {
+            placed[task.part.0] = done(t);
+        }
+        let [x, y, z, yaw] = self.tool.map(f64::from_bits);
+        Cell {
+            placed,
+            q: self.q.iter().map(|&b| f64::from_bits(b)).collect(),
+            tool: crate::kin::ToolPose {
+                position: [x, y, z],
+                yaw,
+            },
+            last: self.last,
         }
     }
 }
@@ -274,7 +313,7 @@ impl<'a> Reprogrammer<'a> {
                 return None;
             }
             let trajectory = crate::traj::Trajectory {
-                robot: Arc::new(self.model.robot.clone()),
+                robot: self.lowering.robot(),
                 steps: piece.steps,
                 segments: Vec::new(),
             };

@@ -91,10 +91,7 @@ pub fn choose(reprogrammer: &Reprogrammer, selection: &Selection) -> Result<Choi
     let plan = reprogrammer.plan();
     if selection.larger_first {
         let order = larger_first(plan, &super::volumes(reprogrammer.model()));
-        let number = match rank(&plan.poset, &order) {
-            Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
-            Err(TooWide(parts)) => return Err(Refused::TooWide(parts)),
-        };
+        let number = seq_no(plan, &order)?;
         return Ok(Choice {
             count: 1,
             source: Source::One(Some((number, order))),
@@ -105,10 +102,7 @@ pub fn choose(reprogrammer: &Reprogrammer, selection: &Selection) -> Result<Choi
         let fastest = super::fastest(reprogrammer, k as usize).map_err(Refused::TooLarge)?;
         let mut chosen = Vec::with_capacity(fastest.len());
         for (_, order) in fastest {
-            let number = match rank(&plan.poset, &order) {
-                Ok(r) => r.map_or(BigUint::ZERO, |r| r + 1u32),
-                Err(TooWide(parts)) => return Err(Refused::TooWide(parts)),
-            };
+            let number = seq_no(plan, &order)?;
             chosen.push((number, order));
         }
         let total = plan
@@ -151,6 +145,14 @@ pub fn choose(reprogrammer: &Reprogrammer, selection: &Selection) -> Result<Choi
         method: None,
         count,
     })
+}
+
+/// The SeqNo of a feasible `order` (its rank + 1).
+fn seq_no(plan: &crate::plan::Plan, order: &[usize]) -> Result<BigUint, Refused> {
+    match rank(&plan.poset, order) {
+        Ok(r) => Ok(r.map_or(BigUint::ZERO, |r| r + 1u32)),
+        Err(TooWide(parts)) => Err(Refused::TooWide(parts)),
+    }
 }
 
 /// One chosen sequence and its program, or why the robot cannot do it.

@@ -242,6 +242,11 @@ impl<'a> Lowering<'a> {
         }
     }
 
+    /// The robot, shared by the pieces' trajectories.
+    pub fn robot(&self) -> std::sync::Arc<Robot> {
+        self.robot.clone()
+    }
+
     /// The links whose collision mesh could not be read (W0313).
     pub fn unchecked(&self) -> Vec<KinError> {
         self.world
