@@ -81,3 +81,57 @@ fn every_example_checks_clean() {
         assert_eq!(model(name).parts.len(), parts, "{name}");
     }
 }
+
+#[test]
+fn parametric_pendulum_is_the_numeric_one() {
+    // Constants, expressions and frames elaborate to exactly the numbers of
+    // the numeric original: the same model, to the last bit.
+    let numeric = model("pendulum");
+    let parametric = model("pendulum-parametric");
+    assert!(asmc::syntax::eq_ignoring_spans(&numeric, &parametric));
+}
+
+/// The model of a source text that must check clean.
+fn model_of(text: &str) -> Model {
+    let ast = asmc::syntax::parse(text).expect("parses");
+    let analysis = analyse(&ast);
+    assert!(
+        analysis.diagnostics.is_empty(),
+        "{:?}",
+        analysis.diagnostics
+    );
+    analysis.model.expect("a model")
+}
+
+#[test]
+fn poses_in_turned_frames_turn_with_them() {
+    // Fixture is turned by 90°; P2 is written in P1's frame, P3 in P2's: each
+    // child's position turns with its parent and its yaw adds to the parent's.
+    let text = std::fs::read_to_string(format!(
+        "{}/tests/ui/sema/frame_in_placed_parts.asm",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .expect("readable");
+    let m = model_of(&text);
+    let at = |name: &str| {
+        let id = m.part_named(name).expect("a part");
+        let task = m
+            .program
+            .tasks
+            .iter()
+            .find(|t| t.part == id)
+            .expect("placed");
+        (task.placement.at.position, task.placement.at.yaw)
+    };
+    let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+    let (p1, yaw1) = at("P1");
+    assert!(close(p1, [0.25, -0.02, 0.0]) && (yaw1 - PI / 2.0).abs() < 1e-12);
+    let (p2, yaw2) = at("P2");
+    assert!(close(p2, [0.25, -0.02, 0.02]) && (yaw2 - PI / 2.0).abs() < 1e-12);
+    // (20, 20) in P2, turned by 90°, is (-20, 20) from P2's origin.
+    let (p3, yaw3) = at("P3");
+    assert!(
+        close(p3, [0.23, 0.0, 0.03]) && (yaw3 - PI).abs() < 1e-12,
+        "{p3:?} {yaw3}"
+    );
+}

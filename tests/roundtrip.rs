@@ -155,19 +155,59 @@ fn unit() -> BoxedStrategy<Option<Unit>> {
         .boxed()
 }
 
-fn quantity() -> BoxedStrategy<Quantity> {
-    let value = prop_oneof![
+fn number() -> BoxedStrategy<f64> {
+    prop_oneof![
         (-2000i32..2000).prop_map(f64::from),
         (-100_000i32..100_000).prop_map(|v| f64::from(v) / 1000.0),
         any::<f64>().prop_filter("finite", |v| v.is_finite()),
-    ];
-    (value, unit())
-        .prop_map(|(value, unit)| Quantity {
-            value,
-            unit,
-            span: S,
-        })
-        .boxed()
+    ]
+    .boxed()
+}
+
+/// An arithmetic expression of numbers, constants and calls, as deep as 4.
+fn expr() -> BoxedStrategy<Expr> {
+    let leaf = prop_oneof![
+        (number(), unit()).prop_map(|(value, unit)| ExprKind::Number { value, unit }),
+        name().prop_map(ExprKind::Name),
+    ]
+    .prop_map(|kind| Expr { kind, span: S });
+    leaf.prop_recursive(4, 16, 3, |inner| {
+        let op = prop_oneof![
+            Just(ArithOp::Add),
+            Just(ArithOp::Sub),
+            Just(ArithOp::Mul),
+            Just(ArithOp::Div)
+        ];
+        prop_oneof![
+            inner.clone().prop_map(|e| ExprKind::Neg(Box::new(e))),
+            (op, inner.clone(), inner.clone()).prop_map(|(op, lhs, rhs)| ExprKind::Binary {
+                op,
+                lhs: Box::new(lhs),
+                rhs: Box::new(rhs),
+            }),
+            (name(), prop::collection::vec(inner, 1..3))
+                .prop_map(|(function, args)| ExprKind::Call { function, args }),
+        ]
+        .prop_map(|kind| Expr { kind, span: S })
+    })
+    .boxed()
+}
+
+/// A literal, or (one time in four) an expression, as the parser keeps it.
+fn quantity() -> BoxedStrategy<Quantity> {
+    prop_oneof![
+        3 => (number(), unit()).prop_map(|(value, unit)| Quantity::literal(value, unit, S)),
+        1 => expr().prop_map(|e| match e.kind {
+            ExprKind::Number { value, unit } => Quantity::literal(value, unit, S),
+            _ => Quantity {
+                value: 0.0,
+                unit: None,
+                span: S,
+                expr: Some(std::sync::Arc::new(e)),
+            },
+        }),
+    ]
+    .boxed()
 }
 
 fn point3() -> BoxedStrategy<Point3> {
@@ -177,10 +217,15 @@ fn point3() -> BoxedStrategy<Point3> {
 }
 
 fn pose() -> BoxedStrategy<Pose> {
-    (point3(), prop::option::of(quantity()))
-        .prop_map(|(position, yaw)| Pose {
+    (
+        point3(),
+        prop::option::of(quantity()),
+        prop::option::of(name()),
+    )
+        .prop_map(|(position, yaw, frame)| Pose {
             position,
             yaw,
+            frame,
             span: S,
         })
         .boxed()
@@ -346,16 +391,8 @@ fn joint() -> BoxedStrategy<Joint> {
             // Without a kind a joint is a list of limits, at least one.
             if kind.is_none() && props.is_empty() {
                 props.push(JointProp::Range(Range {
-                    lo: Quantity {
-                        value: 0.0,
-                        unit: None,
-                        span: S,
-                    },
-                    hi: Quantity {
-                        value: 1.0,
-                        unit: None,
-                        span: S,
-                    },
+                    lo: Quantity::literal(0.0, None, S),
+                    hi: Quantity::literal(1.0, None, S),
                     span: S,
                 }));
             }
@@ -364,7 +401,10 @@ fn joint() -> BoxedStrategy<Joint> {
                 name,
                 kind: kind.map(|k| (k, S)),
                 axis: if with_kind { axis } else { None },
-                offset: origin.as_ref().filter(|_| with_kind).map(|(p, _)| *p),
+                offset: origin
+                    .as_ref()
+                    .filter(|_| with_kind)
+                    .map(|(p, _)| p.clone()),
                 rpy: origin.and_then(|(_, r)| r).filter(|_| with_kind),
                 props,
             }
@@ -547,6 +587,20 @@ fn task() -> BoxedStrategy<Task> {
 
 fn item() -> BoxedStrategy<Item> {
     prop_oneof![
+        (name(), quantity(), comments()).prop_map(|(name, value, comments)| Item::Const(
+            ConstDecl {
+                name,
+                value,
+                span: S,
+                comments
+            }
+        )),
+        (name(), pose(), comments()).prop_map(|(name, pose, comments)| Item::Frame(FrameDecl {
+            name,
+            pose,
+            span: S,
+            comments
+        })),
         (name(), csg(), comments()).prop_map(|(name, body, comments)| Item::Solid(SolidDecl {
             name,
             body,

@@ -418,10 +418,7 @@ fn prepend_comments(file: &mut File, lines: Vec<String>) {
         .collect();
     let leading = match (&mut file.units, file.items.first_mut()) {
         (Some(units), _) => &mut units.comments.leading,
-        (None, Some(Item::Part(p))) => &mut p.comments.leading,
-        (None, Some(Item::Solid(s))) => &mut s.comments.leading,
-        (None, Some(Item::Workcell(w))) => &mut w.comments.leading,
-        (None, Some(Item::Program(p))) => &mut p.comments.leading,
+        (None, Some(item)) => &mut item.comments_mut().leading,
         (None, None) => &mut file.trailing_comments,
     };
     // The taught program's own header comments come after ours.

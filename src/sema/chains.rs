@@ -43,7 +43,7 @@ fn axis_vector(axis: &JointAxis, units: &Units, errors: &mut Vec<SemaError>) -> 
         JointAxis::Vector(p) => {
             // A direction has no unit: only the ratios of its coordinates count.
             let _ = units;
-            let v = Vector3::from(p.coords.map(|q| q.value));
+            let v = Vector3::from(p.coords.each_ref().map(|q| q.value));
             match Unit::try_new(v, 1e-9) {
                 Some(u) if v.iter().all(|c| c.is_finite()) => u,
                 _ => {
@@ -62,7 +62,9 @@ fn axis_vector(axis: &JointAxis, units: &Units, errors: &mut Vec<SemaError>) -> 
 
 /// Three angles in SI.
 pub(super) fn angles(p: &ast::Point3, units: &Units, errors: &mut Vec<SemaError>) -> [f64; 3] {
-    p.coords.map(|q| units.si(&q, Kind::ANGLE, errors))
+    p.coords
+        .each_ref()
+        .map(|q| units.si(q, Kind::ANGLE, errors))
 }
 
 /// `robot NAME serial { joint … }`: each joint at its own origin, about its own axis.

@@ -82,6 +82,88 @@ pub enum SemaError {
         span: Span,
     },
 
+    #[error("`{name}` is {what}, and cannot name a constant")]
+    #[diagnostic(
+        code(asmc::E0105),
+        help("the units, the functions and `pi` are the language's own; choose another name")
+    )]
+    ReservedName {
+        name: String,
+        what: &'static str,
+        #[label("{what}")]
+        span: Span,
+    },
+
+    #[error("the {kind} `{name}` is defined in terms of itself")]
+    #[diagnostic(code(asmc::E0106))]
+    Cycle {
+        kind: &'static str,
+        name: String,
+        #[label("used inside its own definition")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("`{part}` is never placed, so it has no frame to write a pose in")]
+    #[diagnostic(
+        code(asmc::E0107),
+        help(
+            "a part's frame is its final pose, the `at` of its `place`; place it in the program, or write the pose in a `frame`"
+        )
+    )]
+    NoFinalPose {
+        part: String,
+        #[label("not placed by the program")]
+        span: Span,
+    },
+
+    // ──────────────────────────── arithmetic ─────────────────────────
+    #[error("cannot {what} {left} and {right}")]
+    #[diagnostic(
+        code(asmc::E0114),
+        help(
+            "both sides must measure the same (a length and a length, an angle and an angle); a bare number takes the other side's unit"
+        )
+    )]
+    MixedDimensions {
+        what: String,
+        left: String,
+        right: String,
+        #[label("{left}")]
+        left_span: Span,
+        #[label("{right}")]
+        right_span: Span,
+    },
+
+    #[error("this expression measures {found}, which is no value of the language")]
+    #[diagnostic(code(asmc::E0115))]
+    NotAQuantity {
+        found: String,
+        #[label("{found}")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("{problem}")]
+    #[diagnostic(code(asmc::E0116))]
+    BadCall {
+        problem: String,
+        #[label("here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("this expression has no value: {what}")]
+    #[diagnostic(code(asmc::E0117), help("change the values it is computed from"))]
+    Undefinable {
+        what: String,
+        #[label("{what}")]
+        span: Span,
+    },
+
     // ───────────────────────────── units ─────────────────────────────
     #[error("expected {expected}, found {found}")]
     #[diagnostic(code(asmc::E0110))]

@@ -6,6 +6,7 @@
 //! stable code (`asmc::E01xx`, warnings `asmc::W01xx`).
 
 mod chains;
+mod elab;
 pub(crate) mod error;
 mod library;
 pub mod model;
@@ -39,6 +40,27 @@ impl Analysis {
 }
 
 impl SemaError {
+    /// E0106 for `name` used in its own definition, through `path` (the
+    /// names from the first of the cycle back to `name`).
+    pub(crate) fn cycle(kind: &'static str, name: &str, path: &[&str], span: Span) -> SemaError {
+        let help = if path.len() <= 1 {
+            format!("`{name}` cannot be defined through itself; define it without `{name}`")
+        } else {
+            let mut names = path.to_vec();
+            names.push(name);
+            format!(
+                "the cycle is {}; define one of them without the others",
+                names.join(" → ")
+            )
+        };
+        SemaError::Cycle {
+            kind,
+            name: name.to_string(),
+            span,
+            help,
+        }
+    }
+
     pub fn is_warning(&self) -> bool {
         matches!(self, SemaError::UnusedSolid { .. })
     }
@@ -54,6 +76,8 @@ pub fn analyse(file: &File) -> Analysis {
 pub fn analyse_in(file: &File, dir: Option<&std::path::Path>) -> Analysis {
     let mut errors = Vec::new();
     let units = units::Units::from_decl(file.units.as_ref(), &mut errors);
+    let core = elab::elaborate(file, &units, &mut errors);
+    let file = &*core;
 
     let Declared {
         solids,
@@ -168,6 +192,9 @@ fn declarations<'f>(file: &'f File, errors: &mut Vec<SemaError>) -> Declared<'f>
         let name = match item {
             Item::Solid(s) => &s.name,
             Item::Part(p) => &p.name,
+            Item::Frame(f) => &f.name,
+            // Constants have their own names, checked by `elab`.
+            Item::Const(_) => continue,
             Item::Workcell(w) => {
                 match workcell {
                     Some(first) => errors.push(SemaError::SecondItem {
@@ -193,10 +220,10 @@ fn declarations<'f>(file: &'f File, errors: &mut Vec<SemaError>) -> Declared<'f>
         };
         if let Some(&first) = declared.get(name.name.as_str()) {
             errors.push(SemaError::Duplicate {
-                kind: if matches!(item, Item::Part(_)) {
-                    "part"
-                } else {
-                    "solid"
+                kind: match item {
+                    Item::Part(_) => "part",
+                    Item::Frame(_) => "frame",
+                    _ => "solid",
                 },
                 name: name.name.clone(),
                 span: name.span,

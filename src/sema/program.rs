@@ -561,7 +561,7 @@ fn check_yaw(
             verb,
             placed: degrees(yaw),
             held: degrees(held_yaw),
-            span: at.yaw.map_or(at.span, |y| y.span),
+            span: at.yaw.as_ref().map_or(at.span, |y| y.span),
             help: format!(
                 "turn it first with `rotate {name} by {} about z`, or write `yaw {}`",
                 degrees(difference),

@@ -127,7 +127,10 @@ impl<'a> Solids<'a> {
                         // An inner solid with errors stops here, before the offset's
                         // units are checked (as the angle's are, below, for a turn).
                         let inner = inner?;
-                        let offset = p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors));
+                        let offset = p
+                            .coords
+                            .each_ref()
+                            .map(|q| self.units.si(q, Kind::LENGTH, errors));
                         let nodes = self.bounded(1 + inner.nodes, csg.span, errors)?;
                         let solid = Solid::Translate {
                             solid: inner.solid,
@@ -255,7 +258,11 @@ impl<'a> Solids<'a> {
                 let points: Vec<[f64; 2]> = polygon
                     .points
                     .iter()
-                    .map(|p| p.coords.map(|q| self.units.si(&q, Kind::LENGTH, errors)))
+                    .map(|p| {
+                        p.coords
+                            .each_ref()
+                            .map(|q| self.units.si(q, Kind::LENGTH, errors))
+                    })
                     .collect();
                 let height = self.positive(height, "the height", errors);
                 let polygon = check_polygon(points, &polygon.points, polygon.span, errors)?;

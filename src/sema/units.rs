@@ -135,7 +135,7 @@ impl Units {
         units
     }
 
-    fn default_for(&self, dimension: Dimension) -> Option<BaseUnit> {
+    pub(crate) fn default_for(&self, dimension: Dimension) -> Option<BaseUnit> {
         match dimension {
             Dimension::Length => self.length,
             Dimension::Angle => self.angle,
@@ -158,6 +158,11 @@ impl Units {
         kind: Kind,
         errors: &mut Vec<SemaError>,
     ) -> f64 {
+        // A value that could not be computed has been reported where it is
+        // written (no literal is NaN).
+        if q.value.is_nan() {
+            return f64::NAN;
+        }
         let unit = match inherited {
             Some(unit) => unit,
             None => match self.default_for(kind.dimension) {
@@ -198,7 +203,7 @@ impl Units {
         {
             let whole = Quantity {
                 span: r.span,
-                ..r.hi
+                ..r.hi.clone()
             };
             self.si(&whole, kind, errors);
             return (f64::NAN, f64::NAN);

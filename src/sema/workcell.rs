@@ -27,13 +27,18 @@ pub struct Cell<'a> {
 pub fn pose(units: &Units, p: &ast::Pose, errors: &mut Vec<SemaError>) -> Pose {
     Pose {
         position: point(units, &p.position, errors),
-        yaw: p.yaw.map_or(0.0, |yaw| units.si(&yaw, Kind::ANGLE, errors)),
+        yaw: p
+            .yaw
+            .as_ref()
+            .map_or(0.0, |yaw| units.si(yaw, Kind::ANGLE, errors)),
     }
 }
 
 /// Convert a point to SI.
 pub fn point(units: &Units, p: &ast::Point3, errors: &mut Vec<SemaError>) -> [f64; 3] {
-    p.coords.map(|q| units.si(&q, Kind::LENGTH, errors))
+    p.coords
+        .each_ref()
+        .map(|q| units.si(q, Kind::LENGTH, errors))
 }
 
 pub fn check<'a>(

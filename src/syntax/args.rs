@@ -212,11 +212,7 @@ impl ArgValue {
     fn quantity(self) -> Quantity {
         match self {
             ArgValue::Quantity(q) => q,
-            ArgValue::Polygon(p) => Quantity {
-                value: 0.0,
-                unit: None,
-                span: p.span,
-            },
+            ArgValue::Polygon(p) => Quantity::literal(0.0, None, p.span),
         }
     }
 

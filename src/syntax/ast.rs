@@ -61,10 +61,44 @@ pub struct UnitName {
 /// A top-level declaration.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {
+    Const(ConstDecl),
+    Frame(FrameDecl),
     Solid(SolidDecl),
     Part(PartDecl),
     Workcell(Workcell),
     Program(Program),
+}
+
+impl Item {
+    /// The comments attached to the item.
+    pub fn comments_mut(&mut self) -> &mut Comments {
+        match self {
+            Item::Const(c) => &mut c.comments,
+            Item::Frame(f) => &mut f.comments,
+            Item::Solid(s) => &mut s.comments,
+            Item::Part(p) => &mut p.comments,
+            Item::Workcell(w) => &mut w.comments,
+            Item::Program(p) => &mut p.comments,
+        }
+    }
+}
+
+/// `const name = value`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstDecl {
+    pub name: Ident,
+    pub value: Quantity,
+    pub span: Span,
+    pub comments: Comments,
+}
+
+/// `frame Name at pose`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameDecl {
+    pub name: Ident,
+    pub pose: Pose,
+    pub span: Span,
+    pub comments: Comments,
 }
 
 /// `solid Name = csg`.
@@ -440,12 +474,82 @@ impl OpKind {
 
 // ─────────────────────────── values ───────────────────────────
 
-/// A number and the unit written after it, if any.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A number and the unit written after it, if any — or an expression.
+///
+/// A literal is its `value` and `unit` (`expr` is `None`). An expression
+/// (`2 * pitch + 5 mm`) is kept as written in `expr`; its `value` and `unit`
+/// are `0` and none as parsed, and the expression's value once `sema` has
+/// elaborated the file (a number in the unit shown, or a bare number).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Quantity {
     pub value: f64,
     pub unit: Option<Unit>,
     pub span: Span,
+    pub expr: Option<std::sync::Arc<Expr>>,
+}
+
+impl Quantity {
+    /// A literal number with an optional unit.
+    pub fn literal(value: f64, unit: Option<Unit>, span: Span) -> Quantity {
+        Quantity {
+            value,
+            unit,
+            span,
+            expr: None,
+        }
+    }
+}
+
+/// An arithmetic expression as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    /// `40 mm`, `0.5`.
+    Number { value: f64, unit: Option<Unit> },
+    /// A constant (or `pi`).
+    Name(Ident),
+    /// `-x`.
+    Neg(Box<Expr>),
+    Binary {
+        op: ArithOp,
+        lhs: Box<Expr>,
+        rhs: Box<Expr>,
+    },
+    /// `sqrt(x)`, `atan2(y, x)`.
+    Call { function: Ident, args: Vec<Expr> },
+}
+
+/// The arithmetic operators.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArithOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+}
+
+impl ArithOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            ArithOp::Add => "+",
+            ArithOp::Sub => "-",
+            ArithOp::Mul => "*",
+            ArithOp::Div => "/",
+        }
+    }
+
+    /// How tightly the operator binds: `*` and `/` before `+` and `-`.
+    pub fn precedence(self) -> u8 {
+        match self {
+            ArithOp::Add | ArithOp::Sub => 1,
+            ArithOp::Mul | ArithOp::Div => 2,
+        }
+    }
 }
 
 /// A unit: a base unit, optionally per second, squared or cubed.
@@ -493,7 +597,7 @@ impl std::fmt::Display for Unit {
 }
 
 /// `lo..hi`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Range {
     pub lo: Quantity,
     pub hi: Quantity,
@@ -501,24 +605,27 @@ pub struct Range {
 }
 
 /// `(x, y, z)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Point3 {
     pub coords: [Quantity; 3],
     pub span: Span,
 }
 
 /// `(x, y)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Point2 {
     pub coords: [Quantity; 2],
     pub span: Span,
 }
 
-/// `(x, y, z) [yaw a]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// `(x, y, z) [yaw a] [in F]`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pose {
     pub position: Point3,
     pub yaw: Option<Quantity>,
+    /// The frame the pose is written in (`in F`); the world's when `None`.
+    /// Once `sema` has elaborated the file, every pose is in the world's.
+    pub frame: Option<Ident>,
     pub span: Span,
 }
 

@@ -103,6 +103,19 @@ pub enum SyntaxError {
         span: Span,
     },
 
+    #[error("the arithmetic expression is more than {limit} operations deep")]
+    #[diagnostic(
+        code(asmc::E0022),
+        help(
+            "an arithmetic expression may be at most {limit} operations deep; name parts of it with `const` (`const half = a + b`) and combine the names"
+        )
+    )]
+    ArithmeticTooDeep {
+        limit: usize,
+        #[label("one operation too many")]
+        span: Span,
+    },
+
     #[error("internal error: the parser built a tree the compiler does not understand ({detail})")]
     #[diagnostic(
         code(asmc::E0099),
@@ -291,6 +304,9 @@ fn describe(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         EOI => "the end of the file",
         units_decl | kw_units => "`units`",
+        const_decl | kw_const => "`const`",
+        frame_decl | kw_frame => "`frame`",
+        kw_in => "`in`",
         solid_decl | kw_solid => "`solid`",
         part_decl | kw_part => "`part`",
         workcell | kw_workcell => "`workcell`",
@@ -348,7 +364,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         point3 => "a point such as `(250, 0, 0)`",
         point2 => "a point such as `(10, 0)`",
         range => "a range such as `0..580`",
-        quantity | number => "a number",
+        quantity | number | sum | product | literal | negation | call => "a number",
         axis => "an axis (`x`, `y`, `z`, `-x`, …)",
         unit | unit_base => "a unit such as `mm` or `deg`",
         string | string_body => "a description in double quotes",
@@ -371,6 +387,6 @@ fn describe(rule: Rule) -> Option<&'static str> {
         kw_yaw => "`yaw`",
         file | keyword | COMMENT | WHITESPACE | item | workcell_member | robot_member
         | joint_prop | gripper_prop | operation | csg_term | csg_infix | csg_primary
-        | transform | ident_char => return None,
+        | transform | ident_char | factor | sum_op | product_op => return None,
     })
 }

@@ -5,7 +5,8 @@
 //! (names, geometry, the printer) recurses once per level of a CSG tree. Both
 //! depths are bounded here with a diagnostic: bracket nesting before pest runs
 //! ([`check_nesting`], E0020), the depth of a CSG tree while it is built
-//! ([`MAX_CSG_DEPTH`], E0021).
+//! ([`MAX_CSG_DEPTH`], E0021), the depth of an arithmetic expression
+//! ([`MAX_EXPR_DEPTH`], E0022).
 
 use super::error::SyntaxError;
 use super::span::Span;
@@ -21,6 +22,11 @@ pub const MAX_NESTING: usize = 32_768;
 /// board cut by 5 000 holes, which must work, is 5 001 deep). Each level costs
 /// every phase that walks the tree well under 3 KB of the 512 MB stack.
 pub const MAX_CSG_DEPTH: usize = 32_768;
+
+/// The deepest arithmetic expression (`a + b * c`): operators and function
+/// calls along its longest branch. A formula is a few deep; a thousand terms
+/// in one sum is a generated file, which can name its pieces with `const`.
+pub const MAX_EXPR_DEPTH: usize = 1_024;
 
 /// E0020 at the first bracket that opens beyond [`MAX_NESTING`], if any.
 ///

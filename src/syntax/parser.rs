@@ -10,7 +10,7 @@ use super::children::{Children, kids, unexpected};
 use super::comments::CommentQueue;
 use super::error::SyntaxError;
 use super::grammar::{AsmParser, PRATT, Rule};
-use super::limits::{self, MAX_CSG_DEPTH};
+use super::limits::{self, MAX_CSG_DEPTH, MAX_EXPR_DEPTH};
 use pest::Parser;
 use pest::iterators::Pair;
 use std::cell::RefCell;
@@ -128,6 +128,8 @@ impl Builder<'_> {
         for child in kids(pair) {
             match child.as_rule() {
                 Rule::units_decl => units = Some(self.units_decl(child)?),
+                Rule::const_decl => items.push(Item::Const(self.const_decl(child)?)),
+                Rule::frame_decl => items.push(Item::Frame(self.frame_decl(child)?)),
                 Rule::solid_decl => items.push(Item::Solid(self.solid_decl(child)?)),
                 Rule::part_decl => items.push(Item::Part(self.part_decl(child)?)),
                 Rule::workcell => items.push(Item::Workcell(self.workcell(child)?)),
@@ -155,6 +157,36 @@ impl Builder<'_> {
         let comments = self.attach(leading, span);
         Ok(UnitsDecl {
             units,
+            span,
+            comments,
+        })
+    }
+
+    fn const_decl(&self, pair: Pair<'_, Rule>) -> Result<ConstDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let value = self.quantity(k.expect(Rule::quantity)?)?;
+        let comments = self.attach(leading, span);
+        Ok(ConstDecl {
+            name,
+            value,
+            span,
+            comments,
+        })
+    }
+
+    fn frame_decl(&self, pair: Pair<'_, Rule>) -> Result<FrameDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let mut k = kids(pair);
+        let name = self.ident(k.expect(Rule::ident)?);
+        let pose = self.pose(k.expect(Rule::pose)?)?;
+        let comments = self.attach(leading, span);
+        Ok(FrameDecl {
+            name,
+            pose,
             span,
             comments,
         })
@@ -646,11 +678,7 @@ impl Builder<'_> {
         let kind = kind.unwrap_or_else(|errors| {
             self.errors.borrow_mut().extend(errors);
             PrimitiveKind::Box {
-                size: [Quantity {
-                    value: 0.0,
-                    unit: None,
-                    span,
-                }; 3],
+                size: std::array::from_fn(|_| Quantity::literal(0.0, None, span)),
             }
         });
         Ok(Primitive { kind, span })
@@ -694,9 +722,11 @@ impl Builder<'_> {
             .optional(Rule::quantity)
             .map(|q| self.quantity(q))
             .transpose()?;
+        let frame = k.optional(Rule::ident).map(|i| self.ident(i));
         Ok(Pose {
             position,
             yaw,
+            frame,
             span,
         })
     }
@@ -736,13 +766,97 @@ impl Builder<'_> {
         })
     }
 
+    /// A quantity: a literal stays a literal; anything else is kept as an
+    /// expression, to be evaluated by `sema`.
     fn quantity(&self, pair: Pair<'_, Rule>) -> Result<Quantity> {
         let span = self.span(&pair);
-        let mut k = kids(pair);
-        let number = k.expect(Rule::number)?;
-        let value = self.number(&number);
-        let unit = k.optional(Rule::unit).map(|u| self.unit(u)).transpose()?;
-        Ok(Quantity { value, unit, span })
+        let (expr, _) = self.expr(kids(pair).expect(Rule::sum)?)?;
+        Ok(match expr.kind {
+            ExprKind::Number { value, unit } => Quantity::literal(value, unit, span),
+            _ => Quantity {
+                value: 0.0,
+                unit: None,
+                span,
+                expr: Some(std::sync::Arc::new(expr)),
+            },
+        })
+    }
+
+    /// An expression (a `sum`, a `product` or a factor) and its depth (a
+    /// number or a name is 1). Building stops at the first operation that
+    /// would make it deeper than [`MAX_EXPR_DEPTH`].
+    fn expr(&self, pair: Pair<'_, Rule>) -> Result<(Expr, usize)> {
+        let span = self.span(&pair);
+        let deeper = |depth: usize, at: Span| {
+            if depth > MAX_EXPR_DEPTH {
+                Err(SyntaxError::ArithmeticTooDeep {
+                    limit: MAX_EXPR_DEPTH,
+                    span: at,
+                })
+            } else {
+                Ok(depth)
+            }
+        };
+        let rule = pair.as_rule();
+        let mut k = kids(pair.clone());
+        let (kind, depth) = match rule {
+            Rule::sum | Rule::product => {
+                let first = k
+                    .next()
+                    .ok_or_else(|| SyntaxError::malformed("an empty expression", span))?;
+                let (mut lhs, mut depth) = self.expr(first)?;
+                while let Some(op_pair) = k.next() {
+                    let op = match op_pair.as_str() {
+                        "+" => ArithOp::Add,
+                        "-" => ArithOp::Sub,
+                        "*" => ArithOp::Mul,
+                        "/" => ArithOp::Div,
+                        _ => return Err(unexpected(&op_pair, "an expression")),
+                    };
+                    let rhs = k.next().ok_or_else(|| {
+                        SyntaxError::malformed("an operator without a right side", span)
+                    })?;
+                    let (rhs, r) = self.expr(rhs)?;
+                    depth = deeper(1 + depth.max(r), self.span(&op_pair))?;
+                    lhs = Expr {
+                        span: lhs.span.to(rhs.span),
+                        kind: ExprKind::Binary {
+                            op,
+                            lhs: Box::new(lhs),
+                            rhs: Box::new(rhs),
+                        },
+                    };
+                }
+                return Ok((lhs, depth));
+            }
+            Rule::literal => {
+                let number = k.expect(Rule::number)?;
+                let value = self.number(&number);
+                let unit = k.optional(Rule::unit).map(|u| self.unit(u)).transpose()?;
+                (ExprKind::Number { value, unit }, 1)
+            }
+            Rule::negation => {
+                let inner = k
+                    .next()
+                    .ok_or_else(|| SyntaxError::malformed("a `-` without a term", span))?;
+                let (inner, depth) = self.expr(inner)?;
+                (ExprKind::Neg(Box::new(inner)), deeper(depth + 1, span)?)
+            }
+            Rule::call => {
+                let function = self.ident(k.expect(Rule::ident)?);
+                let mut depth = 1;
+                let mut args = Vec::new();
+                for arg in k {
+                    let (arg, d) = self.expr(arg)?;
+                    depth = deeper(depth.max(d + 1), span)?;
+                    args.push(arg);
+                }
+                (ExprKind::Call { function, args }, depth)
+            }
+            Rule::ident => (ExprKind::Name(self.ident(pair)), 1),
+            _ => return Err(unexpected(&pair, "an expression")),
+        };
+        Ok((Expr { kind, span }, depth))
     }
 
     fn number(&self, pair: &Pair<'_, Rule>) -> f64 {

@@ -1,9 +1,10 @@
 //! The canonical printer: one layout for `asmc fmt` and every emitted program.
 //!
 //! Layout: two-space indentation; one statement per line; a blank line between
-//! top-level items, except between consecutive `part`s or consecutive `solid`s;
-//! a blank line between tasks. Numbers are printed in their shortest exact
-//! form, a unit after a space (`90 deg/s`). Parentheses appear in CSG
+//! top-level items, except between consecutive `const`s, `frame`s, `part`s or
+//! `solid`s; a blank line between tasks. Numbers are printed in their shortest
+//! exact form, a unit after a space (`90 deg/s`). Expressions are printed as
+//! written, constants by name; parentheses appear in arithmetic and CSG
 //! expressions only where precedence needs them. `parse(print(ast)) == ast`.
 
 use super::ast::*;
@@ -24,11 +25,72 @@ pub fn print_csg(csg: &Csg) -> String {
     s
 }
 
-/// Print a quantity as `value [unit]`.
+/// Print a quantity as written: `value [unit]`, or its expression.
 pub fn quantity(q: &Quantity) -> String {
-    match q.unit {
-        Some(unit) => format!("{} {unit}", number(q.value)),
-        None => number(q.value),
+    match &q.expr {
+        Some(e) => expr(e),
+        None => literal(q.value, q.unit),
+    }
+}
+
+fn literal(value: f64, unit: Option<Unit>) -> String {
+    match unit {
+        Some(unit) => format!("{} {unit}", number(value)),
+        None => number(value),
+    }
+}
+
+/// Print an expression, with parentheses only where precedence needs them.
+pub fn expr(e: &Expr) -> String {
+    let mut s = String::new();
+    expr_into(&mut s, e);
+    s
+}
+
+fn expr_into(s: &mut String, e: &Expr) {
+    // Whether `e` must be parenthesised as an operand binding at `at`
+    // (operators of lower precedence, or equal on the right of a left-
+    // associative one).
+    let binds_looser =
+        |e: &Expr, at: u8| matches!(&e.kind, ExprKind::Binary { op, .. } if op.precedence() < at);
+    let operand = |s: &mut String, e: &Expr, parens: bool| {
+        if parens {
+            s.push('(');
+        }
+        expr_into(s, e);
+        if parens {
+            s.push(')');
+        }
+    };
+    match &e.kind {
+        ExprKind::Number { value, unit } => s.push_str(&literal(*value, *unit)),
+        ExprKind::Name(name) => s.push_str(&name.name),
+        ExprKind::Neg(inner) => {
+            s.push('-');
+            // `-5` would read back as the literal; `-(5)` is the negation.
+            let parens = matches!(
+                inner.kind,
+                ExprKind::Number { .. } | ExprKind::Binary { .. }
+            );
+            operand(s, inner, parens);
+        }
+        ExprKind::Binary { op, lhs, rhs } => {
+            let at = op.precedence();
+            operand(s, lhs, binds_looser(lhs, at));
+            write!(s, " {} ", op.symbol()).ok();
+            operand(s, rhs, binds_looser(rhs, at + 1));
+        }
+        ExprKind::Call { function, args } => {
+            s.push_str(&function.name);
+            s.push('(');
+            for (i, arg) in args.iter().enumerate() {
+                if i > 0 {
+                    s.push_str(", ");
+                }
+                expr_into(s, arg);
+            }
+            s.push(')');
+        }
     }
 }
 
@@ -106,7 +168,10 @@ impl Printer {
         for item in &file.items {
             let tight = matches!(
                 (previous, item),
-                (Some(Item::Part(_)), Item::Part(_)) | (Some(Item::Solid(_)), Item::Solid(_))
+                (Some(Item::Part(_)), Item::Part(_))
+                    | (Some(Item::Solid(_)), Item::Solid(_))
+                    | (Some(Item::Const(_)), Item::Const(_))
+                    | (Some(Item::Frame(_)), Item::Frame(_))
             );
             if !tight {
                 self.blank();
@@ -122,6 +187,14 @@ impl Printer {
 
     fn item(&mut self, item: &Item) {
         match item {
+            Item::Const(c) => self.statement(
+                &c.comments,
+                &format!("const {} = {}", c.name.name, quantity(&c.value)),
+            ),
+            Item::Frame(f) => self.statement(
+                &f.comments,
+                &format!("frame {} at {}", f.name.name, pose(&f.pose)),
+            ),
             Item::Solid(s) => self.statement(
                 &s.comments,
                 &format!("solid {} = {}", s.name.name, print_csg(&s.body)),
@@ -417,10 +490,14 @@ fn point2(p: &Point2) -> String {
 }
 
 pub fn pose(p: &Pose) -> String {
-    match &p.yaw {
-        Some(yaw) => format!("{} yaw {}", point3(&p.position), quantity(yaw)),
-        None => point3(&p.position),
+    let mut s = point3(&p.position);
+    if let Some(yaw) = &p.yaw {
+        write!(s, " yaw {}", quantity(yaw)).ok();
     }
+    if let Some(frame) = &p.frame {
+        write!(s, " in {}", frame.name).ok();
+    }
+    s
 }
 
 fn range(r: &Range) -> String {

@@ -1,0 +1,67 @@
+//! Elaboration: the language as written → the core that the checks read.
+//!
+//! Constants and expressions are evaluated with their dimensions
+//! ([`eval`]), and poses written in frames taken to the world ([`frames`]).
+//! The file as written is kept for the printer (`fmt`, `resequence` print
+//! what the user wrote); the rest of `sema` reads the elaborated copy, in
+//! which every quantity is a literal in the file's units and every pose is
+//! in the world's frame. A value that cannot be computed is reported once,
+//! where it is written, and reads as NaN, which no later check reports again.
+
+mod eval;
+mod frames;
+mod walk;
+
+use super::error::SemaError;
+use super::units::Units;
+use crate::syntax::ast::{File, Item, Quantity};
+use std::borrow::Cow;
+
+/// The file with its constants, expressions and frames resolved; the file
+/// itself when it uses none.
+pub(super) fn elaborate<'f>(
+    file: &'f File,
+    units: &Units,
+    errors: &mut Vec<SemaError>,
+) -> Cow<'f, File> {
+    let consts = file.items.iter().filter_map(|item| match item {
+        Item::Const(c) => Some(c),
+        _ => None,
+    });
+    let mut evaluator = eval::Evaluator::new(consts.clone(), units, errors);
+    // Every constant is evaluated, used or not, so that each reports its
+    // problems, once.
+    for decl in consts {
+        evaluator.declared(decl, errors);
+    }
+
+    let mut core = file.clone();
+    let mut changed = false;
+    walk::quantities(&mut core, &mut |q: &mut Quantity| {
+        if q.expr.is_none() {
+            return;
+        }
+        changed = true;
+        let span = q.span;
+        *q = evaluator
+            .quantity(q, errors)
+            .and_then(|v| evaluator.as_quantity(v, span, errors))
+            .unwrap_or_else(|| Quantity::literal(f64::NAN, None, span));
+    });
+
+    let mut frames = frames::Frames::new(&core, &evaluator.canon);
+    walk::poses(&mut core, &mut |pose, use_| {
+        changed |= pose.frame.is_some();
+        frames.apply(pose, use_, errors);
+    });
+    if changed
+        || core
+            .items
+            .iter()
+            .any(|i| matches!(i, Item::Const(_) | Item::Frame(_)))
+    {
+        Cow::Owned(core)
+    } else {
+        Cow::Borrowed(file)
+    }
+}

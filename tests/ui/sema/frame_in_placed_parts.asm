@@ -1,0 +1,43 @@
+// asmc check
+units mm deg
+
+part P1 = box(40, 40, 20)
+part P2 = box(40, 40, 10)
+part P3 = box(20, 20, 10)
+frame Fixture at (250, -20, 0) yaw 90 deg
+
+workcell Cell {
+  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)
+  robot Arm cylindrical {
+    d1 600
+    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
+    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
+    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
+    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
+  }
+  gripper Grip opening 0..130 actuation 0.2 s
+  stock P1 at (-300, 300, 0)
+  stock P2 at (-200, 300, 0)
+  stock P3 at (-100, 300, 0)
+}
+
+program Stack on Cell {
+  AT1 "Fixing of P1 to Table" {
+    pick P1
+    rotate P1 by 90 deg about z
+    place P1 on Table at (0, 0, 0) in Fixture
+  }
+
+  AT2 "Assembly of P2 on P1" {
+    pick P2
+    rotate P2 by 90 deg about z
+    move P2 to (0, 0, 100) in P1
+    place P2 on P1 at (0, 0, 20) in P1
+  }
+
+  AT3 "Assembly of P3 on P2, turned with it" {
+    pick P3
+    rotate P3 by 180 deg about z
+    place P3 on P2 at (20, 20, 10) yaw 90 deg in P2
+  }
+}
