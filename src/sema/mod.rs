@@ -247,6 +247,7 @@ fn assemble(
             name: part_names.names[i].to_string(),
             solid: shapes[i].clone()?,
             stock: *cell.stocks.get(part_names.names[i])?,
+            stock_span: *cell.stock_spans.get(part_names.names[i])?,
             span: parts[i].span,
         });
     }

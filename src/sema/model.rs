@@ -47,9 +47,12 @@ pub struct Part {
     pub name: String,
     /// The shape in the part's own frame, named solids expanded.
     pub solid: Solid,
-    /// Where the part waits to be picked.
+    /// Where the part waits to be picked: every part has one (a part without
+    /// a `stock` line is E0158 and there is no model).
     pub stock: Pose,
     pub span: Span,
+    /// The stock line's pose in the source (`at (…)`), for the stock checks.
+    pub stock_span: Span,
 }
 
 /// A CSG solid with every length in metres and every angle in radians.

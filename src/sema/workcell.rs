@@ -19,6 +19,8 @@ pub struct Cell<'a> {
     pub gripper: Option<Gripper>,
     /// Stock pose of each part, by part name.
     pub stocks: HashMap<&'a str, Pose>,
+    /// The span of each stock pose in the source, by part name.
+    pub stock_spans: HashMap<&'a str, Span>,
     /// The clearance kept in free motion, m.
     pub clearance: f64,
 }
@@ -50,6 +52,7 @@ pub fn check<'a>(
         robot: None,
         gripper: None,
         stocks: HashMap::new(),
+        stock_spans: HashMap::new(),
         clearance: 0.0,
     };
     let mut first: HashMap<&'static str, Span> = HashMap::new();
@@ -112,6 +115,7 @@ pub fn check<'a>(
                     });
                 } else {
                     stock_spans.insert(name, member.span);
+                    out.stock_spans.insert(name, at.span);
                     out.stocks.insert(name, pose(units, at, errors));
                 }
             }
