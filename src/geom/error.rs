@@ -1,4 +1,5 @@
-//! Geometry diagnostics (`asmc::E02xx`): placements that the shapes contradict.
+//! Geometry diagnostics (`asmc::E02xx`): placements and stock poses that the
+//! shapes contradict.
 
 use crate::syntax::Span;
 use miette::Diagnostic;
@@ -95,5 +96,42 @@ pub enum GeomError {
         limit: u64,
         #[label("{primitives} primitives")]
         span: Span,
+    },
+
+    #[error("the stock of `{part}` overlaps {other} by {volume}")]
+    #[diagnostic(code(asmc::E0208))]
+    StockOverlap {
+        part: String,
+        /// What it overlaps: ``the stock of `P1` ``, ``where `P1` is placed``, ``the table `Table` ``.
+        other: String,
+        volume: String,
+        #[label("`{part}` waits here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the stock of `{part}` floats: its bottom is {gap} above `{table}`")]
+    #[diagnostic(code(asmc::E0209))]
+    StockFloats {
+        part: String,
+        table: String,
+        gap: String,
+        #[label("`{part}` waits here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the stock of `{part}` is off `{table}`: {measured}")]
+    #[diagnostic(code(asmc::E0210))]
+    StockOffTable {
+        part: String,
+        table: String,
+        measured: String,
+        #[label("`{part}` waits here")]
+        span: Span,
+        #[help]
+        help: String,
     },
 }

@@ -1,5 +1,6 @@
 //! Phase 3: geometry. Every solid of the checked model, in its final pose, as
-//! a stack of vertical prisms; footprints, contacts, overlaps, sweeps.
+//! a stack of vertical prisms; footprints, contacts, overlaps, sweeps; and
+//! the parts in their stock poses (`stock.rs`).
 //!
 //! The representation and its limits are described in `docs/geometry.md`:
 //! exact for boxes, extrusions and their Booleans, cylinders within
@@ -14,6 +15,7 @@ pub mod query;
 pub mod region;
 pub(crate) mod stack;
 pub mod stl;
+mod stock;
 
 pub use error::GeomError;
 pub use region::Region;
@@ -238,7 +240,8 @@ fn final_pose(model: &Model, id: PartId) -> Pose {
 }
 
 /// Check every placement against the shapes: supports touch, nothing else is
-/// leaned on unnamed, nothing floats, nothing interpenetrates.
+/// leaned on unnamed, nothing floats, nothing interpenetrates; then every
+/// stock pose: on the table, clear of the other stocks and of the assembly.
 pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
     let scene = match Scene::build(model) {
         Ok(scene) => scene,
@@ -297,6 +300,7 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         }
         claims(model, &scene, &placing, claimed, &touching, &mut errors);
     }
+    errors.extend(stock::check(model, &scene));
     (Some(scene), errors)
 }
 
