@@ -298,8 +298,29 @@ fn solids_doubled_15_times_check_clean() {
 }
 
 /// A whole program: the `parts` (name, CSG), each placed on the table at the given position,
-/// in order, by a cylindrical robot that can reach them all.
-fn placed(parts: &[(String, String, [f64; 3])]) -> String {
+/// in order. Each waits in stock at its own spot of a grid `pitch` mm apart over the −x half of
+/// a table 3 m wide (over 10 000 spots 12 mm apart); the robot reaches the first few only, so
+/// these programs are for `check` and `plan`, not `compile`. The final positions must have
+/// x > 0 (the assembly stays off the stocks).
+fn placed(parts: &[(String, String, [f64; 3])], pitch: f64) -> String {
+    let per_column = (2960.0 / pitch).floor() as usize;
+    let stocks: Vec<[f64; 2]> = (0..parts.len())
+        .map(|i| {
+            let (c, r) = ((i / per_column) as f64, (i % per_column) as f64);
+            [-1480.0 + pitch * c, -1480.0 + pitch * r]
+        })
+        .collect();
+    let last = stocks.last().map_or(0.0, |s| s[0]);
+    assert!(
+        last + pitch <= 0.0,
+        "{} stocks do not fit at {pitch} mm",
+        parts.len()
+    );
+    placed_with_stocks(parts, &stocks)
+}
+
+/// [`placed`], with the parts in stock at the given positions (x, y) on the table.
+fn placed_with_stocks(parts: &[(String, String, [f64; 3])], stocks: &[[f64; 2]]) -> String {
     let mut lines = vec!["units mm deg".to_string()];
     lines.extend(
         parts
@@ -309,7 +330,7 @@ fn placed(parts: &[(String, String, [f64; 3])]) -> String {
     lines.extend(
         [
             "workcell Cell {",
-            "  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)",
+            "  table Table = box(3000, 3000, 20) @ translate(-1500, -1500, -20)",
             "  robot Arm cylindrical {",
             "    d1 600",
             "    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2",
@@ -323,7 +344,8 @@ fn placed(parts: &[(String, String, [f64; 3])]) -> String {
     lines.extend(
         parts
             .iter()
-            .map(|(name, _, _)| format!("  stock {name} at (-300, 300, 0)")),
+            .zip(stocks)
+            .map(|((name, _, _), [x, y])| format!("  stock {name} at ({x}, {y}, 0)")),
     );
     lines.push("}".into());
     lines.push("program Build on Cell {".into());
@@ -378,7 +400,7 @@ fn a_prism_of_a_hundred_thousand_corners_is_checked_and_placed() {
         format!("prism({}, h: 10)", circle(100_000)),
         [200.0, 0.0, 0.0],
     );
-    hostile("prism_100000", &placed(&[part]), &["check"]).assert_clean();
+    hostile("prism_100000", &placed(&[part], 300.0), &["check"]).assert_clean();
 }
 
 #[test]
@@ -512,7 +534,7 @@ fn a_plate_less_5_000_holes_one_after_the_other_is_e0207() {
         format!("box(143, 143, 10){holes}"),
         [200.0, 0.0, 0.0],
     );
-    let run = hostile("holes_5000", &placed(&[part]), &["check"]);
+    let run = hostile("holes_5000", &placed(&[part], 150.0), &["check"]);
     run.assert_error("asmc::E0207");
     assert!(run.stderr.contains("5001 primitives"), "{}", run.excerpt());
 }
@@ -530,7 +552,46 @@ fn a_column_of_5_000_boxes_checks_clean() {
             )
         })
         .collect();
-    hostile("column_5000", &placed(&parts), &["check"]).assert_clean();
+    hostile("column_5000", &placed(&parts, 12.0), &["check"]).assert_clean();
+}
+
+#[test]
+fn five_thousand_parts_stocked_at_one_pose_are_twenty_e0208_and_a_count() {
+    // Each stock overlaps every other: the broad phase puts them in one cell, and each is
+    // tested against the first after it only, so 4 999 exact tests find the 4 999 stocks
+    // reported (each but the first, in source order), of which 20 are shown.
+    let parts: Vec<(String, String, [f64; 3])> = (0..5_000)
+        .map(|i| {
+            (
+                format!("P{i}"),
+                "box(10, 10, 10)".to_string(),
+                [
+                    150.0 + 12.0 * (i % 80) as f64,
+                    -500.0 + 12.0 * (i / 80) as f64,
+                    0.0,
+                ],
+            )
+        })
+        .collect();
+    let source = placed_with_stocks(&parts, &vec![[-300.0, 300.0]; parts.len()]);
+    let run = hostile("one_stock_pose_5000", &source, &["check"]);
+    run.assert_error("asmc::E0208");
+    assert_eq!(run.stderr.matches("asmc::E0208").count(), 20);
+    assert!(
+        run.stderr
+            .contains("the stock of `P1` overlaps the stock of `P0` by 1000 mm³"),
+        "{}",
+        run.excerpt()
+    );
+    // The note is in the last help text, wrapped at the rendering's width.
+    let words = run.stderr.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(
+        words.contains("(4979 more stocks that overlap are not shown: only the first 20 are)"),
+        "{}",
+        &words[words.len().saturating_sub(800)..]
+    );
+    assert!(run.stderr.contains("20 errors"), "{}", run.excerpt());
+    assert!(run.elapsed < Duration::from_secs(10), "{:?}", run.elapsed);
 }
 
 // ───────────────────────────── planning many parts ─────────────────────────────
@@ -557,7 +618,7 @@ fn seventeen_thousand_free_parts_plan_in_bounded_memory() {
         .collect();
     let run = hostile_within(
         "free_17000",
-        &placed(&parts),
+        &placed(&parts, 3.0),
         &["plan"],
         TIME_LIMIT,
         PLAN_MEMORY,
@@ -591,7 +652,7 @@ fn two_towers_taught_in_turn_are_e0405() {
         .collect();
     let run = hostile_within(
         "towers_in_turn",
-        &placed(&parts),
+        &placed(&parts, 12.0),
         &["plan"],
         TIME_LIMIT,
         PLAN_MEMORY,
