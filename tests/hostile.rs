@@ -594,6 +594,14 @@ fn five_thousand_parts_stocked_at_one_pose_are_twenty_e0208_and_a_count() {
     assert!(run.elapsed < Duration::from_secs(10), "{:?}", run.elapsed);
 }
 
+#[test]
+fn the_generators_largest_programs_check_clean() {
+    // Every brick its own stock spot (past 219 bricks they were reused: E0208), and the
+    // free parts' rings widened (at 200 parts the places and stocks overlapped: E0204, E0208).
+    hostile("wall_1211", &common::brick_wall(1211), &["check"]).assert_clean();
+    hostile("free_200", &common::free_parts(200), &["check"]).assert_clean();
+}
+
 // ───────────────────────────── planning many parts ─────────────────────────────
 
 /// The address space of a large plan: 1 GB, the 512 MB stack reservation included.
