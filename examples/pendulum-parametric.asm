@@ -1,8 +1,11 @@
-// The pendulum of examples/pendulum.asm, written with constants and frames:
-// the base plate's hole pattern is named once, and every part that stands in
-// the plate is posed in the plate's own frame. Its plan, trajectories and
+// The pendulum of examples/pendulum.asm, written with constants, frames and an
+// included cell: the base plate's hole pattern is named once, every part that
+// stands in the plate is posed in the plate's own frame, and the Cranfield
+// cell comes from examples/cells/cranfield.asm. Its plan, trajectories and
 // resequenced programs equal the numeric original's.
 units mm deg
+
+include "cells/cranfield.asm"
 
 // The base plate and its five holes, from its corner.
 const plate_length = 200 mm
@@ -17,8 +20,6 @@ const seat = plate_height - 8 mm
 const carry = 100 mm
 
 frame Fixture at (250, -60, 0)
-// The feeder the spacers and the shaft wait in, 30 apart.
-frame Feeder at (-200, 220, 0)
 
 solid SpacerHole = cylinder(r: hole_r, h: plate_height)
 // A pin, a shoulder, a pin: 56 long, the shoulder 16 across.
@@ -36,17 +37,8 @@ part Lever = box(75, 20, 10) - SpacerHole @ translate(15, 10, 0)
 // The pocket is blind (10 of 20 deep), so it does not show in the footprint.
 part Splate2 = box(plate_length, plate_width, 20) - box(40, plate_width, 10) - cylinder(r: hole_r, h: 20) @ translate(plate_length - inset, inset, 0) - cylinder(r: hole_r, h: 20) @ translate(plate_length - inset, plate_width - inset, 0)
 
+// The cell's table, robot and gripper are shared; the stocks are this program's.
 workcell Cranfield {
-  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)
-  robot Arm cylindrical {
-    d1 600
-    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
-    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
-    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
-    // A wrist roll, so that the program can turn the Lever.
-    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
-  }
-  gripper Grip opening 0..130 actuation 0.2 s
   stock Splate1 at (-450, 200, 0)
   stock Splate2 at (-450, 350, 0)
   stock Spacer1 at (0, 0, 0) in Feeder
@@ -56,7 +48,6 @@ workcell Cranfield {
   stock Shaft at (0, 50, 0) in Feeder
   stock Spiece at (-220, 350, 0)
   stock Lever at (-120, 350, 0) yaw 90 deg
-  home theta1 0, a2 300, d3 0, roll 0
 }
 
 program Pendulum on Cranfield {

@@ -10,11 +10,24 @@ use std::fmt;
 /// A diagnostic of any phase.
 pub type BoxedDiagnostic = Box<dyn Diagnostic + Send + Sync + 'static>;
 
-/// A source file: the name it is shown by and its text.
+/// A source file: the name it is shown by and its text — and, once it has
+/// been read ([`crate::include::expand`]), the files it includes, so that a
+/// diagnostic is shown in the file it points into.
 #[derive(Clone, Debug)]
 pub struct SourceFile {
     pub name: String,
     pub text: String,
+    /// Shared by the file's clones, which have its text and so its includes.
+    included: std::sync::Arc<std::sync::OnceLock<Vec<Included>>>,
+}
+
+/// A file read through an `include`: its text starts at offset `base` of the
+/// program's sources (after the including file's text and the files included
+/// before it), so that one span tells the file and the place in it.
+#[derive(Clone, Debug)]
+pub struct Included {
+    pub base: usize,
+    pub file: SourceFile,
 }
 
 impl SourceFile {
@@ -22,7 +35,29 @@ impl SourceFile {
         SourceFile {
             name: name.into(),
             text: text.into(),
+            included: Default::default(),
         }
+    }
+
+    /// The files this one includes, directly or not, in the order read.
+    pub fn included(&self) -> &[Included] {
+        self.included.get().map_or(&[], Vec::as_slice)
+    }
+
+    /// Record the files this one includes (once: later calls are ignored, as
+    /// the same text includes the same files).
+    pub(crate) fn set_included(&self, included: Vec<Included>) {
+        let _ = self.included.set(included);
+    }
+
+    /// The file holding offset `offset` of the program's sources, and where
+    /// that file's text starts.
+    pub fn locate(&self, offset: usize) -> (&SourceFile, usize) {
+        self.included()
+            .iter()
+            .rev()
+            .find(|i| offset >= i.base)
+            .map_or((self, 0), |i| (&i.file, i.base))
     }
 
     /// 1-based line and column (in characters) of a byte offset.
@@ -85,16 +120,29 @@ pub const RENDER_LIMIT: usize = 100;
 const SNIPPET_LINE_LIMIT: usize = 2_000;
 
 /// Render diagnostics against their source, one after another.
+///
+/// Each diagnostic is shown in the file its first label points into (the
+/// file itself or one it includes), with the labels that point there.
 pub fn render(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -> String {
-    let lines = Lines::new(&file.text);
+    // The lines of each file shown, by where its text starts.
+    let mut lines: Vec<(usize, Lines<'_>)> = Vec::new();
     let mut out: String = diagnostics
         .iter()
         .take(RENDER_LIMIT)
         .map(|d| {
-            if lines.snippet_fits(d.as_ref()) {
-                graphical(file, std::slice::from_ref(d), style)
+            let (source, base) = file.locate(primary_offset(d.as_ref()));
+            let located = Located::new(d.as_ref(), source, base);
+            let at = match lines.iter().position(|(b, _)| *b == base) {
+                Some(at) => at,
+                None => {
+                    lines.push((base, Lines::new(&source.text)));
+                    lines.len() - 1
+                }
+            };
+            if lines[at].1.snippet_fits(&located) {
+                graphical(source, &located, style)
             } else {
-                plain(file, d.as_ref())
+                plain(source, &located)
             }
         })
         .collect();
@@ -105,6 +153,15 @@ pub fn render(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) 
         ));
     }
     out
+}
+
+/// Where a diagnostic's first label points, in the program's sources.
+fn primary_offset(d: &dyn Diagnostic) -> usize {
+    d.labels()
+        .into_iter()
+        .flatten()
+        .next()
+        .map_or(0, |l| l.offset())
 }
 
 /// The lines of a source, to tell which a snippet would show.
@@ -172,7 +229,7 @@ fn plain(file: &SourceFile, d: &dyn Diagnostic) -> String {
     out
 }
 
-fn graphical(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -> String {
+fn graphical(file: &SourceFile, located: &Located<'_>, style: Style) -> String {
     let theme = if style.color {
         GraphicalTheme::unicode()
     } else {
@@ -182,15 +239,13 @@ fn graphical(file: &SourceFile, diagnostics: &[BoxedDiagnostic], style: Style) -
         .with_width(style.width)
         .with_links(false);
     let source = NamedSource::new(&file.name, file.text.clone());
+    let located = Located {
+        source: Some(&source),
+        ..*located
+    };
     let mut out = String::new();
-    for d in diagnostics {
-        let located = Located {
-            inner: d.as_ref(),
-            source: &source,
-        };
-        if handler.render_report(&mut out, &located).is_err() {
-            out.push_str(&format!("{d}\n"));
-        }
+    if handler.render_report(&mut out, &located).is_err() {
+        out.push_str(&format!("{}\n", located.inner));
     }
     out
 }
@@ -241,11 +296,15 @@ pub struct JsonLabel {
     pub message: Option<String>,
 }
 
-/// Convert diagnostics to their JSON form.
+/// Convert diagnostics to their JSON form: each in the file its first label
+/// points into, its spans byte offsets into that file.
 pub fn to_json(file: &SourceFile, diagnostics: &[BoxedDiagnostic]) -> Vec<JsonDiagnostic> {
     diagnostics
         .iter()
         .map(|d| {
+            let (file, base) = file.locate(primary_offset(d.as_ref()));
+            let located = Located::new(d.as_ref(), file, base);
+            let d = &located;
             let labels: Vec<JsonLabel> = d
                 .labels()
                 .into_iter()
@@ -280,10 +339,26 @@ pub fn to_json(file: &SourceFile, diagnostics: &[BoxedDiagnostic]) -> Vec<JsonDi
         .collect()
 }
 
-/// A diagnostic shown against a source it does not carry itself.
+/// A diagnostic shown against a source it does not carry itself: one file of
+/// the program's sources, starting at `base`, with the labels that point into
+/// it, as offsets into it.
+#[derive(Clone, Copy)]
 struct Located<'a> {
     inner: &'a dyn Diagnostic,
-    source: &'a NamedSource<String>,
+    source: Option<&'a NamedSource<String>>,
+    base: usize,
+    len: usize,
+}
+
+impl<'a> Located<'a> {
+    fn new(inner: &'a dyn Diagnostic, file: &SourceFile, base: usize) -> Located<'a> {
+        Located {
+            inner,
+            source: None,
+            base,
+            len: file.text.len(),
+        }
+    }
 }
 
 impl fmt::Debug for Located<'_> {
@@ -314,11 +389,19 @@ impl Diagnostic for Located<'_> {
     }
 
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-        Some(self.source)
+        self.source.map(|s| s as &dyn miette::SourceCode)
     }
 
     fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
-        self.inner.labels()
+        let (base, len) = (self.base, self.len);
+        let labels = self.inner.labels()?.filter_map(move |l| {
+            let offset = l.offset().checked_sub(base).filter(|o| *o <= len)?;
+            Some(miette::LabeledSpan::new_with_span(
+                l.label().map(str::to_string),
+                (offset, l.len()),
+            ))
+        });
+        Some(Box::new(labels))
     }
 
     fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn Diagnostic> + 'a>> {

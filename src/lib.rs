@@ -12,6 +12,7 @@ pub mod cli;
 pub mod diagnostics;
 pub mod emit;
 pub mod geom;
+pub mod include;
 pub mod io;
 pub mod kin;
 pub mod plan;
@@ -35,7 +36,7 @@ pub struct Checked {
 
 /// Check a source file: syntax, semantics and, when those are clean, geometry.
 pub fn check(file: &SourceFile) -> Checked {
-    let ast = match syntax::parse(&file.text) {
+    let ast = match syntax::parse(&file.text).and_then(|ast| include::expand(file, &ast)) {
         Ok(ast) => ast,
         Err(errors) => {
             return Checked {

@@ -38,6 +38,7 @@ fn check_passes_on_every_example() {
         ("best7", 7, 4),
         ("worst7", 7, 4),
         ("pendulum", 9, 4),
+        ("pendulum-parametric", 9, 4),
     ] {
         let path = format!("examples/{name}.asm");
         let out = asmc(&["check", &path], None);
@@ -746,4 +747,48 @@ fn sop_solves_tsplib_instances_exactly() {
         err.contains("is not a TSPLIB sequential ordering problem: no DIMENSION"),
         "{err}"
     );
+}
+
+#[test]
+fn resequenced_programs_keep_the_include_and_equal_the_numeric_ones() {
+    // The parametric pendulum includes examples/cells/cranfield.asm: its
+    // re-ordered programs include it from where they are written, check
+    // clean there, and are the numeric pendulum's programs, to the index.
+    let (numeric, parametric) = (scratch("reseq-numeric"), scratch("reseq-parametric"));
+    for (file, dir) in [("pendulum", &numeric), ("pendulum-parametric", &parametric)] {
+        let out = dir.join("out");
+        let run = asmc(
+            &[
+                "resequence",
+                &format!("examples/{file}.asm"),
+                "--limit",
+                "3",
+                "-o",
+                out.to_str().expect("utf-8"),
+            ],
+            None,
+        );
+        assert_eq!(
+            run.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    }
+    let index = |dir: &Path| std::fs::read_to_string(dir.join("out/index.txt")).expect("an index");
+    assert_eq!(index(&numeric), index(&parametric));
+    for k in 1..=3 {
+        let program = parametric.join(format!("out/seq-000{k}.asm"));
+        let text = std::fs::read_to_string(&program).expect("a program");
+        // Rebased: the path climbs from the output directory to the cell.
+        assert!(text.contains("examples/cells/cranfield.asm\"\n"), "{text}");
+        assert!(!text.contains("include \"cells/cranfield.asm\""), "{text}");
+        let check = asmc(&["check", program.to_str().expect("utf-8")], None);
+        assert_eq!(
+            check.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&check.stderr)
+        );
+    }
 }

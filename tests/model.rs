@@ -87,7 +87,19 @@ fn parametric_pendulum_is_the_numeric_one() {
     // Constants, expressions and frames elaborate to exactly the numbers of
     // the numeric original: the same model, to the last bit.
     let numeric = model("pendulum");
-    let parametric = model("pendulum-parametric");
+    let path = format!(
+        "{}/examples/pendulum-parametric.asm",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("example is readable");
+    // Through the driver, which reads the cell it includes.
+    let checked = asmc::check(&asmc::diagnostics::SourceFile::new(path, text));
+    assert!(
+        checked.diagnostics.is_empty(),
+        "{} diagnostics",
+        checked.diagnostics.len()
+    );
+    let parametric = checked.model.expect("a model");
     assert!(asmc::syntax::eq_ignoring_spans(&numeric, &parametric));
 }
 

@@ -185,7 +185,7 @@ fn programs_from_the_remembered_task_motions_equal_the_programs_checked_and_comp
                     assert_eq!(format!("{:.6}", a.cycle), format!("{:.6}", b.cycle));
                     assert_eq!(a.picos, b.picos, "{name} {number}");
                 }
-                (Err(a), Err(b)) => assert_eq!(a.text, b.text, "{name} {number}"),
+                (Err(a), Err(b)) => assert_eq!(a.source.text, b.source.text, "{name} {number}"),
                 _ => panic!("{name} {number}: one compiles, the other does not"),
             }
             compared += 1;

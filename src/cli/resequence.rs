@@ -2,7 +2,7 @@
 
 use super::args::{Format, Rule};
 use super::console::{load, report, style, to_stdout, unwritten};
-use crate::diagnostics::{self, SourceFile};
+use crate::diagnostics;
 use crate::reseq::{self, Refused, Selection, Stopped};
 use num_bigint::BigUint;
 use std::io::{IsTerminal, Write};
@@ -43,10 +43,13 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         say!("error: `-o DIR` is needed to write programs");
         return ExitCode::from(2);
     };
-    let ast = match crate::syntax::parse(&file.text) {
+    let mut ast = match crate::syntax::parse(&file.text) {
         Ok(ast) => ast,
         Err(e) => return report(&file, &diagnostics::boxed(e), Format::Human),
     };
+    // The programs include what the taught one does, from where they are written.
+    let from = Path::new(&file.name).parent().unwrap_or(Path::new(""));
+    crate::include::rebase(&mut ast, from, Path::new(dir));
     let Ok(skip) = options.skip.parse::<BigUint>() else {
         say!("error: `--skip {}` is not a whole number", options.skip);
         return ExitCode::from(2);
@@ -65,7 +68,7 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         Err(e) => return unwritten(e),
     };
     let interactive = std::io::stderr().is_terminal();
-    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
+    let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene).in_dir(Path::new(dir));
     let searching = bar(interactive, None);
     if let Some(k) = options.best {
         searching.set_message(format!("finding the {k} fastest of {total} programs"));
@@ -91,7 +94,8 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         &mut out,
         |o, f| {
             // Feasible by the precedences, but not for this robot: reported, skipped.
-            let source = SourceFile::new(format!("sequence {}", o.number), f.text.clone());
+            let mut source = f.source.clone();
+            source.name = format!("sequence {}", o.number);
             let drawn = diagnostics::render(&source, &f.diagnostics, style());
             let _ = std::io::stderr().write_all(drawn.as_bytes());
         },

@@ -23,6 +23,6 @@ mod run;
 pub use best::{MAX_DOWNSETS, MAX_LOWERINGS, TooMany, fastest};
 pub use output::{Index, ProgramNames, amount, volumes, workers, write_programs};
 pub use program::{
-    Failure, Program, Reprogrammer, Run, larger_first, picos, program, rank, reordered,
+    Failure, Program, Reprogrammer, Run, larger_first, picos, program, program_in, rank, reordered,
 };
 pub use run::{Choice, Outcome, PROGRAM_GUARD, Refused, Selection, Stopped, choose, compile_all};

@@ -11,6 +11,7 @@ use crate::syntax::{print, printer};
 use crate::traj::KinError;
 use crate::traj::lower::{Cell, Failed, Lowering};
 use std::collections::HashMap;
+use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 /// One re-programmed program.
@@ -28,9 +29,10 @@ pub struct Program {
     pub dropped: Vec<String>,
 }
 
-/// A re-ordered program that does not compile: its text and why.
+/// A re-ordered program that does not compile: its text (with the files it
+/// includes, to show the diagnostics in) and why.
 pub struct Failure {
-    pub text: String,
+    pub source: SourceFile,
     pub diagnostics: Vec<BoxedDiagnostic>,
 }
 
@@ -41,13 +43,26 @@ pub struct Failure {
 /// dropped (the collision names its task and operation) and the program
 /// compiled again.
 pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result<Program, Failure> {
+    program_in(ast, plan, order, number, Path::new(""))
+}
+
+/// [`program`], for a program written in `dir`: its `include`s are read
+/// from there.
+pub fn program_in(
+    ast: &File,
+    plan: &Plan,
+    order: &[usize],
+    number: &str,
+    dir: &Path,
+) -> Result<Program, Failure> {
     let mut file = reordered(ast, order);
     let mut dropped = Vec::new();
     loop {
         let text = print(&file);
-        let source = SourceFile::new(format!("sequence {number}"), text.clone());
+        let name = dir.join(format!("sequence {number}")).display().to_string();
+        let source = SourceFile::new(name, text.clone());
         let failure = |diagnostics| Failure {
-            text: text.clone(),
+            source: source.clone(),
             diagnostics,
         };
         let (model, scene, mut diagnostics) =
@@ -97,6 +112,8 @@ pub fn program(ast: &File, plan: &Plan, order: &[usize], number: &str) -> Result
 /// its diagnostics.
 pub struct Reprogrammer<'a> {
     ast: &'a File,
+    /// Where the programs are written (their `include`s are read from there).
+    dir: std::path::PathBuf,
     plan: &'a Plan,
     model: &'a Model,
     lowering: Lowering<'a>,
@@ -196,11 +213,21 @@ impl<'a> Reprogrammer<'a> {
     pub fn new(ast: &'a File, plan: &'a Plan, model: &'a Model, scene: &'a Scene) -> Self {
         Reprogrammer {
             ast,
+            dir: std::path::PathBuf::new(),
             plan,
             model,
             lowering: Lowering::new(model, scene),
             memo: Mutex::new(HashMap::new()),
             lowered: Default::default(),
+        }
+    }
+
+    /// The re-programmer of programs written in `dir`: the paths of the
+    /// `ast`'s `include`s are relative to it ([`crate::include::rebase`]).
+    pub fn in_dir(self, dir: &Path) -> Self {
+        Reprogrammer {
+            dir: dir.to_path_buf(),
+            ..self
         }
     }
 
@@ -221,7 +248,7 @@ impl<'a> Reprogrammer<'a> {
     pub fn program(&self, order: &[usize], number: &str) -> Result<Program, Failure> {
         let Some(runs) = self.runs(order) else {
             // It fails: its own check and compile say why, where.
-            return program(self.ast, self.plan, order, number);
+            return program_in(self.ast, self.plan, order, number, &self.dir);
         };
         let cycle: f64 = runs.iter().map(|r| r.seconds).sum();
         let picos = runs.iter().map(|r| r.picos).sum();

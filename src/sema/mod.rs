@@ -193,8 +193,9 @@ fn declarations<'f>(file: &'f File, errors: &mut Vec<SemaError>) -> Declared<'f>
             Item::Solid(s) => &s.name,
             Item::Part(p) => &p.name,
             Item::Frame(f) => &f.name,
-            // Constants have their own names, checked by `elab`.
-            Item::Const(_) => continue,
+            // Constants have their own names, checked by `elab`; the driver
+            // puts an included file's items in the place of its `include`.
+            Item::Const(_) | Item::Include(_) => continue,
             Item::Workcell(w) => {
                 match workcell {
                     Some(first) => errors.push(SemaError::SecondItem {

@@ -61,6 +61,7 @@ pub struct UnitName {
 /// A top-level declaration.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {
+    Include(IncludeDecl),
     Const(ConstDecl),
     Frame(FrameDecl),
     Solid(SolidDecl),
@@ -73,6 +74,7 @@ impl Item {
     /// The comments attached to the item.
     pub fn comments_mut(&mut self) -> &mut Comments {
         match self {
+            Item::Include(i) => &mut i.comments,
             Item::Const(c) => &mut c.comments,
             Item::Frame(f) => &mut f.comments,
             Item::Solid(s) => &mut s.comments,
@@ -81,6 +83,15 @@ impl Item {
             Item::Program(p) => &mut p.comments,
         }
     }
+}
+
+/// `include "FILE"`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IncludeDecl {
+    /// The path as written, relative to the including file's directory.
+    pub path: StringLit,
+    pub span: Span,
+    pub comments: Comments,
 }
 
 /// `const name = value`.

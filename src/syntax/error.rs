@@ -116,6 +116,42 @@ pub enum SyntaxError {
         span: Span,
     },
 
+    #[error("cannot include `{path}`: {reason}")]
+    #[diagnostic(
+        code(asmc::E0030),
+        help("the path is relative to the including file's directory")
+    )]
+    IncludeUnreadable {
+        path: String,
+        reason: String,
+        #[label("{reason}")]
+        span: Span,
+    },
+
+    #[error("`{path}` includes itself")]
+    #[diagnostic(code(asmc::E0031))]
+    IncludeCycle {
+        path: String,
+        #[label("included again here")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
+    #[error("the included file declares other units than the file including it")]
+    #[diagnostic(
+        code(asmc::E0032),
+        help(
+            "an included file reads its numbers in the including file's units: declare the same `units` line in both, or none in the included file"
+        )
+    )]
+    IncludedUnits {
+        #[label("these units")]
+        span: Span,
+        #[label("the including file's")]
+        including: Span,
+    },
+
     #[error("internal error: the parser built a tree the compiler does not understand ({detail})")]
     #[diagnostic(
         code(asmc::E0099),
@@ -129,6 +165,22 @@ pub enum SyntaxError {
 }
 
 impl SyntaxError {
+    /// The error of a text read at offset `base` of the program's sources:
+    /// the parser's errors (the only ones not built on the tree's spans)
+    /// moved there.
+    pub(crate) fn shifted(mut self, base: usize) -> SyntaxError {
+        let by = |span: &mut Span| {
+            if !span.is_synthetic() {
+                *span = Span::new(span.start as usize + base, span.end as usize + base);
+            }
+        };
+        match &mut self {
+            SyntaxError::Parse { span, .. } | SyntaxError::NestingTooDeep { span, .. } => by(span),
+            _ => {}
+        }
+        self
+    }
+
     pub(crate) fn malformed(detail: impl Into<String>, span: Span) -> SyntaxError {
         SyntaxError::Malformed {
             detail: detail.into(),
@@ -304,6 +356,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         EOI => "the end of the file",
         units_decl | kw_units => "`units`",
+        include_decl | kw_include => "`include`",
         const_decl | kw_const => "`const`",
         frame_decl | kw_frame => "`frame`",
         kw_in => "`in`",

@@ -17,6 +17,6 @@ pub(crate) mod printer;
 mod span;
 
 pub use error::SyntaxError;
-pub use parser::parse;
+pub use parser::{parse, parse_at};
 pub use printer::print;
 pub use span::{Span, eq_ignoring_spans};

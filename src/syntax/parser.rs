@@ -17,21 +17,29 @@ use std::cell::RefCell;
 
 /// Parse a whole file. Returns every syntax diagnostic found.
 pub fn parse(source: &str) -> std::result::Result<File, Vec<SyntaxError>> {
+    parse_at(source, 0)
+}
+
+/// Parse a file whose text starts at offset `base` of the sources a program
+/// is read from (an included file's), so that its spans, and its errors',
+/// are offsets into those sources. Comments keep offsets into `source`.
+pub fn parse_at(source: &str, base: usize) -> std::result::Result<File, Vec<SyntaxError>> {
     // A new file: a new budget for "did you mean".
     crate::suggest::reset_budget();
     if let Some(err) = limits::check_nesting(source) {
-        return Err(vec![err]);
+        return Err(vec![err.shifted(base)]);
     }
     // pest's detailed errors (every token tried at the furthest position) cost
     // an allocation per token attempt, about 20 µs a CSG term: parse without
     // them (pest's default), and again with them only to describe an error.
     let pairs = match AsmParser::parse(Rule::file, source) {
         Ok(pairs) => pairs,
-        Err(_) => return Err(vec![detailed_error(source)]),
+        Err(_) => return Err(vec![detailed_error(source).shifted(base)]),
     };
     let comments = CommentQueue::collect(pairs.clone().flatten(), source);
     let builder = Builder {
         source,
+        base,
         comments: RefCell::new(comments),
         errors: RefCell::new(Vec::new()),
     };
@@ -74,6 +82,9 @@ fn detailed_error(source: &str) -> SyntaxError {
 
 struct Builder<'s> {
     source: &'s str,
+    /// Where `source` starts in the sources of the program (0 but for an
+    /// included file): added to every span.
+    base: usize,
     comments: RefCell<CommentQueue>,
     /// Problems that do not stop the walk (bad arguments, huge numbers).
     errors: RefCell<Vec<SyntaxError>>,
@@ -89,7 +100,7 @@ impl Builder<'_> {
             let trimmed = self.source[start..end].trim_end().len() + start;
             end = match self.comments.borrow().ending_at(trimmed) {
                 Some(comment_start) if comment_start >= start => comment_start,
-                _ => break Span::new(start, trimmed),
+                _ => break Span::new(self.base + start, self.base + trimmed),
             };
         }
     }
@@ -128,6 +139,7 @@ impl Builder<'_> {
         for child in kids(pair) {
             match child.as_rule() {
                 Rule::units_decl => units = Some(self.units_decl(child)?),
+                Rule::include_decl => items.push(Item::Include(self.include_decl(child)?)),
                 Rule::const_decl => items.push(Item::Const(self.const_decl(child)?)),
                 Rule::frame_decl => items.push(Item::Frame(self.frame_decl(child)?)),
                 Rule::solid_decl => items.push(Item::Solid(self.solid_decl(child)?)),
@@ -157,6 +169,18 @@ impl Builder<'_> {
         let comments = self.attach(leading, span);
         Ok(UnitsDecl {
             units,
+            span,
+            comments,
+        })
+    }
+
+    fn include_decl(&self, pair: Pair<'_, Rule>) -> Result<IncludeDecl> {
+        let span = self.span(&pair);
+        let leading = self.leading(span);
+        let path = self.string(kids(pair).expect(Rule::string)?)?;
+        let comments = self.attach(leading, span);
+        Ok(IncludeDecl {
+            path,
             span,
             comments,
         })

@@ -1,7 +1,7 @@
 //! The canonical printer: one layout for `asmc fmt` and every emitted program.
 //!
 //! Layout: two-space indentation; one statement per line; a blank line between
-//! top-level items, except between consecutive `const`s, `frame`s, `part`s or
+//! top-level items, except between consecutive `include`s, `const`s, `frame`s, `part`s or
 //! `solid`s; a blank line between tasks. Numbers are printed in their shortest
 //! exact form, a unit after a space (`90 deg/s`). Expressions are printed as
 //! written, constants by name; parentheses appear in arithmetic and CSG
@@ -170,6 +170,7 @@ impl Printer {
                 (previous, item),
                 (Some(Item::Part(_)), Item::Part(_))
                     | (Some(Item::Solid(_)), Item::Solid(_))
+                    | (Some(Item::Include(_)), Item::Include(_))
                     | (Some(Item::Const(_)), Item::Const(_))
                     | (Some(Item::Frame(_)), Item::Frame(_))
             );
@@ -187,6 +188,9 @@ impl Printer {
 
     fn item(&mut self, item: &Item) {
         match item {
+            Item::Include(i) => {
+                self.statement(&i.comments, &format!("include {}", string(&i.path.value)))
+            }
             Item::Const(c) => self.statement(
                 &c.comments,
                 &format!("const {} = {}", c.name.name, quantity(&c.value)),

@@ -1,5 +1,7 @@
 //! Elaboration: the language as written → the core that the checks read.
 //!
+//! A workcell written in several blocks of one name (a shared cell
+//! included, then the program's stocks) is made one, its members in order.
 //! Constants and expressions are evaluated with their dimensions
 //! ([`eval`]), and poses written in frames taken to the world ([`frames`]).
 //! The file as written is kept for the printer (`fmt`, `resequence` print
@@ -36,7 +38,7 @@ pub(super) fn elaborate<'f>(
     }
 
     let mut core = file.clone();
-    let mut changed = false;
+    let mut changed = continue_workcells(&mut core);
     walk::quantities(&mut core, &mut |q: &mut Quantity| {
         if q.expr.is_none() {
             return;
@@ -64,4 +66,32 @@ pub(super) fn elaborate<'f>(
     } else {
         Cow::Borrowed(file)
     }
+}
+
+/// Join the blocks of a workcell written more than once under one name into
+/// the first; whether there were any.
+fn continue_workcells(file: &mut File) -> bool {
+    let mut first: Vec<(String, usize)> = Vec::new();
+    let mut joined = false;
+    let mut items = Vec::with_capacity(file.items.len());
+    for item in std::mem::take(&mut file.items) {
+        let Item::Workcell(w) = item else {
+            items.push(item);
+            continue;
+        };
+        match first.iter().find(|(name, _)| *name == w.name.name) {
+            Some(&(_, at)) => {
+                if let Item::Workcell(target) = &mut items[at] {
+                    target.members.extend(w.members);
+                }
+                joined = true;
+            }
+            None => {
+                first.push((w.name.name.clone(), items.len()));
+                items.push(Item::Workcell(w));
+            }
+        }
+    }
+    file.items = items;
+    joined
 }

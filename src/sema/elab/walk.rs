@@ -7,7 +7,7 @@ use crate::syntax::ast::*;
 pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
     for item in &mut file.items {
         match item {
-            Item::Const(_) => {}
+            Item::Include(_) | Item::Const(_) => {}
             Item::Frame(frame) => pose(&mut frame.pose, f),
             Item::Solid(SolidDecl { body, .. }) | Item::Part(PartDecl { body, .. }) => csg(body, f),
             Item::Workcell(w) => {
@@ -65,7 +65,7 @@ pub(super) fn poses(file: &mut File, f: &mut dyn FnMut(&mut Pose, Use)) {
                     }
                 }
             }
-            Item::Const(_) | Item::Solid(_) | Item::Part(_) => {}
+            Item::Include(_) | Item::Const(_) | Item::Solid(_) | Item::Part(_) => {}
         }
     }
 }

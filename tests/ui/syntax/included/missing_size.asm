@@ -1,0 +1,2 @@
+// A part whose box is one size short.
+part Q = box(40, 40,)
