@@ -1,5 +1,6 @@
 //! The checked model of each example: taught order, SI units, resolved tasks.
 
+use asmc::base::Dim;
 use asmc::sema::model::{PartId, RobotKind, Support};
 use asmc::sema::{Model, analyse};
 use std::f64::consts::PI;
@@ -146,4 +147,38 @@ fn poses_in_turned_frames_turn_with_them() {
         close(p3, [0.23, 0.0, 0.03]) && (yaw3 - PI).abs() < 1e-12,
         "{p3:?} {yaw3}"
     );
+}
+
+#[test]
+fn a_direction_in_a_turned_frame_turns_with_it() {
+    // P1 is turned by 90°: its -x is the world's -y, and (0, 1, 0) in it the
+    // world's -x.
+    let text = std::fs::read_to_string(format!(
+        "{}/tests/ui/sema/frame_in_placed_parts.asm",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .expect("readable");
+    for (written, dim, negative) in [
+        ("-x in P1", Dim::Y, true),
+        ("(0, 1, 0) in P1", Dim::X, true),
+        ("-x", Dim::X, true),
+    ] {
+        let text = text.replace(
+            "place P2 on P1 at (0, 0, 20) in P1",
+            &format!("place P2 on P1 at (0, 0, 20) in P1 along {written}"),
+        );
+        let m = model_of(&text);
+        let id = m.part_named("P2").expect("P2");
+        let task = m
+            .program
+            .tasks
+            .iter()
+            .find(|t| t.part == id)
+            .expect("placed");
+        assert_eq!(
+            (task.placement.along.dim, task.placement.along.negative),
+            (dim, negative),
+            "{written}"
+        );
+    }
 }

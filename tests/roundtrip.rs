@@ -523,39 +523,64 @@ fn member() -> BoxedStrategy<Member> {
 }
 
 fn operation() -> BoxedStrategy<Operation> {
+    let q = || prop::option::of(quantity());
+    let direction = (
+        prop_oneof![
+            axis().prop_map(JointAxis::Axis),
+            point3().prop_map(JointAxis::Vector)
+        ],
+        prop::option::of(name()),
+    )
+        .prop_map(|(dir, frame)| Direction {
+            dir,
+            frame,
+            span: S,
+        });
     let kind = prop_oneof![
-        name().prop_map(|part| OpKind::Pick { part }),
+        (name(), q(), q(), q()).prop_map(|(part, approach, depart, speed)| OpKind::Pick {
+            part,
+            approach,
+            depart,
+            speed
+        }),
         (
             name(),
             prop::collection::vec(point3(), 0..3),
             pose(),
-            any::<bool>()
+            any::<bool>(),
+            q()
         )
-            .prop_map(|(part, via, to, linear)| OpKind::Move {
+            .prop_map(|(part, via, to, linear, speed)| OpKind::Move {
                 part,
                 via,
                 to,
-                linear
+                linear,
+                speed
             }),
-        (name(), quantity(), axis()).prop_map(|(part, angle, axis)| OpKind::Rotate {
+        (name(), quantity(), axis(), q()).prop_map(|(part, angle, axis, speed)| OpKind::Rotate {
             part,
             angle,
-            axis
+            axis,
+            speed
         }),
         (
-            name(),
-            prop::collection::vec(name(), 1..4),
-            pose(),
-            prop::option::of(axis()),
-            any::<bool>()
+            (name(), prop::collection::vec(name(), 1..4), pose()),
+            (prop::option::of(direction), q(), any::<bool>(), q(), q())
         )
-            .prop_map(|(part, supports, at, along, compliance)| OpKind::Place {
-                part,
-                supports,
-                at,
-                along,
-                compliance
-            }),
+            .prop_map(
+                |((part, supports, at), (along, from, compliance, depart, speed))| {
+                    OpKind::Place {
+                        part,
+                        supports,
+                        at,
+                        along,
+                        from,
+                        compliance,
+                        depart,
+                        speed,
+                    }
+                }
+            ),
     ];
     (kind, comments())
         .prop_map(|(kind, comments)| Operation {

@@ -298,3 +298,65 @@ fn a_move_without_a_yaw_keeps_the_held_yaw() {
         yaw.to_degrees()
     );
 }
+
+/// The bar slid through the bracket's window: `pick Bar approach 30 mm
+/// depart 40 mm`, `place … along -x from 130 mm depart 60 mm speed 50%`.
+fn bar(speed: &str) -> SourceFile {
+    let text = include_str!("ui/kin/bar_through_window.asm").replace(" speed 50%", speed);
+    SourceFile::new("bar_through_window.asm", text)
+}
+
+#[test]
+fn operation_parameters_shape_the_steps() {
+    let (_, steps, _) = asmc::motion_steps(&bar(" speed 50%")).expect("checks");
+    let at = |label: &str| {
+        let step = steps
+            .iter()
+            .find(|s| s.label == label)
+            .unwrap_or_else(|| panic!("{label}"));
+        (step.target.translation.vector, step.speed)
+    };
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    let (grasp, _) = at("pick Bar: grasp");
+    // Straight down the last 30 mm to the grasp, straight up 40 mm from it.
+    assert!(close(at("pick Bar: approach").0.z - grasp.z, 0.03));
+    assert!(close(at("pick Bar: lift").0.z - grasp.z, 0.04));
+    // The insertion starts 130 mm from the goal along +x, and goes -x.
+    let (start, speed) = at("place Bar: descend");
+    let (goal, _) = at("place Bar: insert");
+    assert!(close(start.x - goal.x, 0.13) && close(start.y, goal.y) && close(start.z, goal.z));
+    // Backed out the way it came, then straight up 60 mm.
+    let (withdrawn, _) = at("place Bar: withdraw");
+    assert!(close(at("place Bar: retreat").0.z - withdrawn.z, 0.06));
+    // Every step of the place keeps to half the limits; the pick to all.
+    assert_eq!(speed, 0.5);
+    assert_eq!(at("pick Bar: lift").1, 1.0);
+}
+
+#[test]
+fn half_the_speed_takes_twice_the_time() {
+    // Velocity, acceleration and jerk scaled by k, k², k³: the same motion
+    // in 1/k the time, step for step.
+    let time = |speed: &str, label: &str| {
+        let file = bar(speed);
+        let (model, scene, _) = asmc::checked_program(&file, "a test").expect("checks");
+        let compiled = asmc::traj::lower(&model, &scene).expect("compiles");
+        let t = &compiled.trajectory;
+        t.segments
+            .iter()
+            .filter(|s| t.steps[s.step].label == label)
+            .map(|s| s.duration)
+            .sum::<f64>()
+    };
+    for label in [
+        "place Bar: approach",
+        "place Bar: insert",
+        "place Bar: retreat",
+    ] {
+        let (full, half) = (time("", label), time(" speed 50%", label));
+        assert!(
+            full > 0.0 && (half - 2.0 * full).abs() < 1e-9 * full,
+            "{label}: {full} {half}"
+        );
+    }
+}

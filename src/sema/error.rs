@@ -118,6 +118,19 @@ pub enum SemaError {
         span: Span,
     },
 
+    #[error("the insertion direction {direction} is not along an axis")]
+    #[diagnostic(
+        code(asmc::E0108),
+        help(
+            "the planner derives the precedences along ±x, ±y and ±z: insert along one of them, in the world or in a frame turned by a quarter turn"
+        )
+    )]
+    NotAnAxis {
+        direction: String,
+        #[label("not ±x, ±y or ±z in the world")]
+        span: Span,
+    },
+
     // ──────────────────────────── arithmetic ─────────────────────────
     #[error("cannot {what} {left} and {right}")]
     #[diagnostic(

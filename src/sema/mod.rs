@@ -10,6 +10,7 @@ mod elab;
 pub(crate) mod error;
 mod library;
 pub mod model;
+mod params;
 mod program;
 mod robot;
 mod solids;

@@ -382,6 +382,13 @@ pub struct Placement {
     pub along: Axis,
     /// The last stretch slowly, with compliance.
     pub compliance: bool,
+    /// How far from the goal the straight insertion starts, m (`from`);
+    /// `None`: from the travel height above it, or 50 mm beside it for a side
+    /// insertion.
+    pub from: Option<f64>,
+    /// How far the empty gripper backs straight off, m (`depart`); `None`:
+    /// up to the travel height.
+    pub depart: Option<f64>,
     /// The `place` operation.
     pub span: Span,
 }
@@ -390,12 +397,20 @@ pub struct Placement {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Op {
     pub kind: OpKind,
+    /// The fraction of the robot's limits its motions keep to (`speed`), in
+    /// (0, 1]; 1 when none is written.
+    pub speed: f64,
     pub span: Span,
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum OpKind {
-    Pick,
+    /// `approach`, `depart`: the straight stretches down to the grasp and up
+    /// from it, m; `None`: from and to the travel height.
+    Pick {
+        approach: Option<f64>,
+        depart: Option<f64>,
+    },
     Move {
         via: Vec<[f64; 3]>,
         to: Pose,

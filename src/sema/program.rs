@@ -2,6 +2,7 @@
 
 use super::error::SemaError;
 use super::model::{Axis, Op, OpKind, PartId, Placement, Pose, Robot, RobotKind, Support, Task};
+use super::params;
 use super::units::{Kind, Units};
 use super::workcell::{point, pose};
 use crate::base::{self, Dim, JointKind};
@@ -171,8 +172,13 @@ impl Walk<'_, '_> {
             if errors.len() > op_errors || t.poisoned {
                 self.troubled[part] = true;
             }
+            let speed = op
+                .kind
+                .speed()
+                .map_or(1.0, |s| params::speed(self.cx.units, s, errors));
             ops.push(Op {
                 kind,
+                speed,
                 span: op.span,
             });
         }
@@ -211,9 +217,18 @@ impl Walk<'_, '_> {
         let cx = self.cx;
         let name = cx.parts.names[part];
         match &op.kind {
-            ast::OpKind::Pick { .. } => {
+            ast::OpKind::Pick {
+                approach, depart, ..
+            } => {
                 self.pick(part, op.span, t, errors);
-                OpKind::Pick
+                let distance = |q: &Option<_>, what, errors: &mut Vec<_>| {
+                    q.as_ref()
+                        .map(|q| params::distance(cx.units, q, what, errors))
+                };
+                OpKind::Pick {
+                    approach: distance(approach, "an approach distance", errors),
+                    depart: distance(depart, "a depart distance", errors),
+                }
             }
             ast::OpKind::Move {
                 via, to, linear, ..
@@ -286,17 +301,24 @@ impl Walk<'_, '_> {
                 supports,
                 at,
                 along,
+                from,
                 compliance,
+                depart,
                 ..
             } => {
                 let placement = Placement {
                     at: pose(cx.units, at, errors),
                     supports: check_supports(part, supports, &self.state, &self.order, cx, errors),
-                    along: along.map_or(Axis::NEG_Z, |a| Axis {
-                        dim: a.dim,
-                        negative: a.negative,
-                    }),
+                    along: along
+                        .as_ref()
+                        .map_or(Axis::NEG_Z, |d| params::axis(d, errors)),
                     compliance: *compliance,
+                    from: from
+                        .as_ref()
+                        .map(|q| params::distance(cx.units, q, "an insertion distance", errors)),
+                    depart: depart
+                        .as_ref()
+                        .map(|q| params::distance(cx.units, q, "a depart distance", errors)),
                     span: op.span,
                 };
                 self.place(part, at, placement, t, errors);

@@ -437,36 +437,67 @@ pub struct Operation {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum OpKind {
-    /// `pick P`.
-    Pick { part: Ident },
-    /// `move P [via a, b] to pose [linear]`.
+    /// `pick P [approach d] [depart d] [speed s%]`.
+    Pick {
+        part: Ident,
+        approach: Option<Quantity>,
+        depart: Option<Quantity>,
+        speed: Option<Quantity>,
+    },
+    /// `move P [via a, b] to pose [linear] [speed s%]`.
     Move {
         part: Ident,
         via: Vec<Point3>,
         to: Pose,
         linear: bool,
+        speed: Option<Quantity>,
     },
-    /// `rotate P by angle about axis`.
+    /// `rotate P by angle about axis [speed s%]`.
     Rotate {
         part: Ident,
         angle: Quantity,
         axis: Axis,
+        speed: Option<Quantity>,
     },
-    /// `place P on S, … at pose [along axis] [with compliance]`.
+    /// `place P on S, … at pose [along dir] [from d] [with compliance]
+    /// [depart d] [speed s%]`.
     Place {
         part: Ident,
         supports: Vec<Ident>,
         at: Pose,
-        along: Option<Axis>,
+        along: Option<Direction>,
+        from: Option<Quantity>,
         compliance: bool,
+        depart: Option<Quantity>,
+        speed: Option<Quantity>,
     },
 }
 
+/// An insertion direction: an axis or a vector, in the world or in a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Direction {
+    pub dir: JointAxis,
+    /// The frame it is written in (`in F`); the world's when `None`. Once
+    /// `sema` has elaborated the file, every direction is in the world's.
+    pub frame: Option<Ident>,
+    pub span: Span,
+}
+
 impl OpKind {
+    /// The `speed s%` written on the operation, if any.
+    pub fn speed(&self) -> Option<&Quantity> {
+        match self {
+            OpKind::Pick { speed, .. }
+            | OpKind::Move { speed, .. }
+            | OpKind::Rotate { speed, .. }
+            | OpKind::Place { speed, .. } => speed.as_ref(),
+        }
+    }
+
     /// The part the operation acts on.
     pub fn part(&self) -> &Ident {
         match self {
-            OpKind::Pick { part }
+            OpKind::Pick { part, .. }
             | OpKind::Move { part, .. }
             | OpKind::Rotate { part, .. }
             | OpKind::Place { part, .. } => part,

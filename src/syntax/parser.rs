@@ -537,8 +537,20 @@ impl Builder<'_> {
         let rule = pair.as_rule();
         let mut k = kids(pair.clone());
         let part = self.ident(k.expect(Rule::ident)?);
+        // An operation's optional parameters, in the grammar's order.
+        let param = |k: &mut Children<'_>, rule: Rule| -> Result<Option<Quantity>> {
+            match k.optional(rule) {
+                Some(p) => Ok(Some(self.quantity(kids(p).expect(Rule::quantity)?)?)),
+                None => Ok(None),
+            }
+        };
         let kind = match rule {
-            Rule::pick_op => OpKind::Pick { part },
+            Rule::pick_op => OpKind::Pick {
+                part,
+                approach: param(&mut k, Rule::approach)?,
+                depart: param(&mut k, Rule::depart)?,
+                speed: param(&mut k, Rule::speed)?,
+            },
             Rule::move_op => {
                 let via = match k.optional(Rule::via) {
                     Some(v) => kids(v).map(|p| self.point3(p)).collect::<Result<_>>()?,
@@ -551,29 +563,33 @@ impl Builder<'_> {
                     via,
                     to,
                     linear,
+                    speed: param(&mut k, Rule::speed)?,
                 }
             }
             Rule::rotate_op => OpKind::Rotate {
                 part,
                 angle: self.quantity(k.expect(Rule::quantity)?)?,
                 axis: self.axis(k.expect(Rule::axis)?)?,
+                speed: param(&mut k, Rule::speed)?,
             },
             Rule::place_op => {
                 let supports = kids(k.expect(Rule::ident_list)?)
                     .map(|p| self.ident(p))
                     .collect();
                 let at = self.pose(k.expect(Rule::pose)?)?;
-                let along = match k.optional(Rule::along) {
-                    Some(a) => Some(self.axis(kids(a).expect(Rule::axis)?)?),
-                    None => None,
-                };
-                let compliance = k.optional(Rule::compliance).is_some();
+                let along = k
+                    .optional(Rule::along)
+                    .map(|a| self.direction(a))
+                    .transpose()?;
                 OpKind::Place {
                     part,
                     supports,
                     at,
                     along,
-                    compliance,
+                    from: param(&mut k, Rule::from)?,
+                    compliance: k.optional(Rule::compliance).is_some(),
+                    depart: param(&mut k, Rule::depart)?,
+                    speed: param(&mut k, Rule::speed)?,
                 }
             }
             _ => return Err(unexpected(&pair, "a task")),
@@ -737,6 +753,18 @@ impl Builder<'_> {
     }
 
     // ─────────────────────────── values ───────────────────────────
+
+    /// `along -x`, `along (0, -1, 0) in F`.
+    fn direction(&self, pair: Pair<'_, Rule>) -> Result<Direction> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        let dir = match k.optional(Rule::axis) {
+            Some(a) => JointAxis::Axis(self.axis(a)?),
+            None => JointAxis::Vector(self.point3(k.expect(Rule::point3)?)?),
+        };
+        let frame = k.optional(Rule::ident).map(|i| self.ident(i));
+        Ok(Direction { dir, frame, span })
+    }
 
     fn pose(&self, pair: Pair<'_, Rule>) -> Result<Pose> {
         let span = self.span(&pair);

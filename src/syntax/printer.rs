@@ -379,13 +379,24 @@ fn joint(j: &Joint) -> String {
 
 /// Print one operation (ERATO) on one line.
 pub fn operation(op: &OpKind) -> String {
-    match op {
-        OpKind::Pick { part } => format!("pick {}", part.name),
+    let mut text = match op {
+        OpKind::Pick {
+            part,
+            approach,
+            depart,
+            ..
+        } => {
+            let mut text = format!("pick {}", part.name);
+            distance(&mut text, "approach", approach);
+            distance(&mut text, "depart", depart);
+            text
+        }
         OpKind::Move {
             part,
             via,
             to,
             linear,
+            ..
         } => {
             let mut text = format!("move {}", part.name);
             if !via.is_empty() {
@@ -398,7 +409,9 @@ pub fn operation(op: &OpKind) -> String {
             }
             text
         }
-        OpKind::Rotate { part, angle, axis } => {
+        OpKind::Rotate {
+            part, angle, axis, ..
+        } => {
             format!("rotate {} by {} about {axis}", part.name, quantity(angle))
         }
         OpKind::Place {
@@ -406,7 +419,10 @@ pub fn operation(op: &OpKind) -> String {
             supports,
             at,
             along,
+            from,
             compliance,
+            depart,
+            ..
         } => {
             let names: Vec<&str> = supports.iter().map(|s| s.name.as_str()).collect();
             let mut text = format!(
@@ -415,15 +431,40 @@ pub fn operation(op: &OpKind) -> String {
                 names.join(", "),
                 pose(at)
             );
-            if let Some(axis) = along {
-                write!(text, " along {axis}").ok();
+            if let Some(along) = along {
+                write!(text, " along {}", direction(along)).ok();
             }
+            distance(&mut text, "from", from);
             if *compliance {
                 text.push_str(" with compliance");
             }
+            distance(&mut text, "depart", depart);
             text
         }
+    };
+    if let Some(speed) = op.speed() {
+        write!(text, " speed {}%", quantity(speed)).ok();
     }
+    text
+}
+
+/// ` keyword d`, when `d` is written.
+fn distance(text: &mut String, keyword: &str, d: &Option<Quantity>) {
+    if let Some(d) = d {
+        write!(text, " {keyword} {}", quantity(d)).ok();
+    }
+}
+
+/// `-x`, `(0, -1, 0)`, `-x in Housing`.
+pub fn direction(d: &Direction) -> String {
+    let mut s = match &d.dir {
+        JointAxis::Axis(a) => a.to_string(),
+        JointAxis::Vector(p) => point3(p),
+    };
+    if let Some(frame) = &d.frame {
+        write!(s, " in {}", frame.name).ok();
+    }
+    s
 }
 
 fn csg_into(out: &mut String, csg: &Csg, context: u8) {

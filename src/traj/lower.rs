@@ -366,7 +366,7 @@ impl<'a> Lowering<'a> {
             };
             match outcome {
                 Some(Ok((i, waypoints))) => {
-                    let limits = joint_limits(&model.robot, 1.0);
+                    let limits = joint_limits(&model.robot, step.speed);
                     let legs: Vec<Leg> = waypoints
                         .windows(2)
                         .map(|w| Leg::new(&w[0], &w[1], &limits))
@@ -415,7 +415,7 @@ pub fn time(robot: &Robot, steps: &[Step], solutions: &[Solution]) -> Vec<Segmen
 
 /// The segments of steps solved from the joint values `q`.
 pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64]) -> Vec<Segment> {
-    let limits = joint_limits(robot, 1.0);
+    let full = joint_limits(robot, 1.0);
     let mut q = q.to_vec();
     let mut segments = Vec::with_capacity(solutions.len());
     for (index, (step, solution)) in steps.iter().zip(solutions).enumerate() {
@@ -426,14 +426,22 @@ pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64
                 (Motion::Dwell, to.clone(), seconds)
             }
             (Solution::Joints(to), _) => {
-                let (motion, duration) = joint_motion(&q, to, &limits);
+                let scaled;
+                let limits = if step.speed == 1.0 {
+                    &full
+                } else {
+                    scaled = joint_limits(robot, step.speed);
+                    &scaled
+                };
+                let (motion, duration) = joint_motion(&q, to, limits);
                 (motion, to.clone(), duration)
             }
             (Solution::Line { from, to, joints }, path) => {
-                let scale = match path {
-                    PathKind::Linear { scale } => scale,
-                    _ => 1.0,
-                };
+                let scale = step.speed
+                    * match path {
+                        PathKind::Linear { scale } => scale,
+                        _ => 1.0,
+                    };
                 let length = (to.translation.vector - from.translation.vector).norm();
                 let path_limits = line_limits(&joint_limits(robot, scale), joints, length);
                 let duration = min_time(length, &path_limits);

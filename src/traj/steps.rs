@@ -116,6 +116,9 @@ pub struct Step {
     /// Where the tool frame ends the step.
     pub target: Frame,
     pub path: PathKind,
+    /// The fraction of the joints' limits the step keeps to (its operation's
+    /// `speed`; 1 when none is written).
+    pub speed: f64,
     /// The part in the gripper during the step.
     pub carried: Option<PartId>,
     pub gripper: Option<GripperEvent>,
@@ -190,6 +193,7 @@ pub fn home(model: &Model) -> Step {
         kind: StepKind::Home,
         target: kin::tool_pose(&model.robot, &model.robot.home).frame(),
         path: PathKind::Home,
+        speed: 1.0,
         carried: None,
         gripper: None,
         task_label: "home".into(),
@@ -211,6 +215,8 @@ struct Builder<'a> {
     task: Option<usize>,
     op: Option<usize>,
     span: Span,
+    /// The fraction of the limits the current operation keeps to.
+    speed: f64,
     task_label: String,
 }
 
@@ -241,6 +247,7 @@ impl<'a> Builder<'a> {
             task: None,
             op: None,
             span: model.program.span,
+            speed: 1.0,
             task_label: String::new(),
         }
     }
@@ -252,6 +259,7 @@ impl<'a> Builder<'a> {
         for (o, op) in task.ops.iter().enumerate() {
             self.op = Some(o);
             self.span = op.span;
+            self.speed = op.speed;
             self.operation(task, &op.kind)?;
         }
         Ok(())
@@ -303,6 +311,7 @@ impl<'a> Builder<'a> {
             kind,
             target: target.frame(),
             path,
+            speed: self.speed,
             carried: self.carried.map(|(p, _)| PartId(p)),
             gripper,
             task_label: self.task_label.clone(),
@@ -314,7 +323,7 @@ impl<'a> Builder<'a> {
     fn operation(&mut self, task: &Task, op: &OpKind) -> Result<(), Box<KinError>> {
         let part = task.part.0;
         match op {
-            OpKind::Pick => self.pick(part),
+            OpKind::Pick { approach, depart } => self.pick(part, *approach, *depart),
             OpKind::Move { via, to, linear } => {
                 self.transfer(part, via, to, *linear);
                 Ok(())
@@ -324,8 +333,14 @@ impl<'a> Builder<'a> {
         }
     }
 
-    /// Approach above the stock, descend, grasp, lift.
-    fn pick(&mut self, part: usize) -> Result<(), Box<KinError>> {
+    /// Approach above the stock, descend, grasp, lift: straight down from and
+    /// up to the travel height, or the `approach` and `depart` distances.
+    fn pick(
+        &mut self,
+        part: usize,
+        approach: Option<f64>,
+        depart: Option<f64>,
+    ) -> Result<(), Box<KinError>> {
         let name = self.name(part).to_string();
         let stock = self.model.parts[part].stock;
         let opening = self.model.gripper.opening.1;
@@ -340,11 +355,13 @@ impl<'a> Builder<'a> {
         }
         let grasp = self.tool_for(part, &stock);
         let step = |s: &str| format!("pick {name}: {s}");
-        let high = self.travel_height().max(grasp.position[2]);
-        let approach = lifted(grasp, high);
+        let high = match approach {
+            Some(d) => grasp.position[2] + d,
+            None => self.travel_height().max(grasp.position[2]),
+        };
         self.push(
             StepKind::Approach,
-            approach,
+            lifted(grasp, high),
             PathKind::Joint,
             step("approach"),
         );
@@ -356,7 +373,10 @@ impl<'a> Builder<'a> {
         };
         let close = Some(GripperEvent::Close(PartId(part)));
         self.push_event(StepKind::Grasp, grasp, dwell, step("grasp"), close);
-        let high = self.travel_height().max(grasp.position[2]);
+        let high = match depart {
+            Some(d) => grasp.position[2] + d,
+            None => self.travel_height().max(grasp.position[2]),
+        };
         self.push(StepKind::Lift, lifted(grasp, high), LINE, step("lift"));
         Ok(())
     }
@@ -421,24 +441,29 @@ impl<'a> Builder<'a> {
         let back = along.vector().map(|v| -v);
         let side = along.dim != Dim::Z;
         let start = if side {
+            let d = placement.from.unwrap_or(SIDE_APPROACH);
             ToolPose {
-                position: [0, 1, 2].map(|k| goal.position[k] + back[k] * SIDE_APPROACH),
+                position: [0, 1, 2].map(|k| goal.position[k] + back[k] * d),
                 ..goal
             }
         } else {
             goal
         };
-        let high = self.travel_height().max(start.position[2]);
-        let approach = lifted(start, high);
+        // From above: the straight insertion starts at the travel height, or
+        // `from` above the goal, which the gripper reaches in free motion.
+        let high = match placement.from {
+            Some(d) if !side => goal.position[2] + d,
+            _ => self.travel_height().max(start.position[2]),
+        };
         self.push(
             StepKind::Approach,
-            approach,
+            lifted(start, high),
             PathKind::Joint,
             step("approach"),
         );
         if side {
             self.push(StepKind::Descend, start, LINE, step("descend"));
-        } else if compliance {
+        } else if compliance && high - goal.position[2] > COMPLIANT_STRETCH {
             let stretch = lifted(goal, goal.position[2] + COMPLIANT_STRETCH);
             self.push(StepKind::Descend, stretch, LINE, step("descend"));
         }
@@ -456,7 +481,10 @@ impl<'a> Builder<'a> {
             self.push(StepKind::Withdraw, start, LINE, step("withdraw"));
         }
         let now = self.tool;
-        let high = self.travel_height().max(now.position[2]);
+        let high = match placement.depart {
+            Some(d) => now.position[2] + d,
+            None => self.travel_height().max(now.position[2]),
+        };
         self.push(StepKind::Retreat, lifted(now, high), LINE, step("retreat"));
         Ok(())
     }

@@ -14,7 +14,9 @@ use super::walk::Use;
 use crate::sema::error::SemaError;
 use crate::sema::units::{Dimension, Kind};
 use crate::suggest;
-use crate::syntax::ast::{File, Ident, Item, OpKind, Pose, Quantity};
+use crate::syntax::ast::{
+    Axis, Dim, Direction, File, Ident, Item, JointAxis, OpKind, Point3, Pose, Quantity,
+};
 use std::collections::HashMap;
 
 /// A pose in the world, in the file's units.
@@ -221,6 +223,44 @@ impl<'c> Frames<'c> {
         }
         pose.yaw =
             (!world.yaw.is_nan()).then(|| self.canon.literal(world.yaw, Kind::ANGLE, yaw_span));
+    }
+}
+
+impl Frames<'_> {
+    /// Take a direction written in a frame to the world's, in place: an axis
+    /// turned by a quarter turn is an axis again, exactly; otherwise it
+    /// becomes the vector it is.
+    pub fn turn(&mut self, d: &mut Direction, errors: &mut Vec<SemaError>) {
+        let Some(frame) = d.frame.take() else { return };
+        let Some(world) = self.frame(&frame, errors) else {
+            return;
+        };
+        let (s, c) = sin_cos_degrees(self.canon.degrees(world.yaw));
+        let v = match &d.dir {
+            JointAxis::Axis(a) => {
+                let mut v = [0.0; 3];
+                v[a.dim.index()] = if a.negative { -1.0 } else { 1.0 };
+                v
+            }
+            JointAxis::Vector(p) => p.coords.each_ref().map(|q| q.value),
+        };
+        let turned = [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]];
+        let axis = (0..3)
+            .find(|&k| turned[k].abs() == 1.0 && turned.iter().filter(|x| **x == 0.0).count() == 2);
+        d.dir = match (axis, &d.dir) {
+            (Some(k), JointAxis::Axis(a)) => JointAxis::Axis(Axis {
+                dim: [Dim::X, Dim::Y, Dim::Z][k],
+                negative: turned[k] < 0.0,
+                span: a.span,
+            }),
+            _ => {
+                let span = d.span;
+                JointAxis::Vector(Point3 {
+                    coords: turned.map(|x| Quantity::literal(x, None, span)),
+                    span,
+                })
+            }
+        };
     }
 }
 

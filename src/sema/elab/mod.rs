@@ -56,6 +56,10 @@ pub(super) fn elaborate<'f>(
         changed |= pose.frame.is_some();
         frames.apply(pose, use_, errors);
     });
+    walk::directions(&mut core, &mut |direction| {
+        changed |= direction.frame.is_some();
+        frames.turn(direction, errors);
+    });
     if changed
         || core
             .items

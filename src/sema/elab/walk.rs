@@ -18,13 +18,45 @@ pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
             Item::Program(p) => {
                 for op in p.tasks.iter_mut().flat_map(|t| &mut t.ops) {
                     match &mut op.kind {
-                        OpKind::Pick { .. } => {}
-                        OpKind::Move { via, to, .. } => {
+                        OpKind::Pick {
+                            approach,
+                            depart,
+                            speed,
+                            ..
+                        } => [approach, depart, speed]
+                            .into_iter()
+                            .flatten()
+                            .for_each(&mut *f),
+                        OpKind::Move { via, to, speed, .. } => {
                             via.iter_mut().for_each(|p| point3(p, f));
                             pose(to, f);
+                            speed.iter_mut().for_each(&mut *f);
                         }
-                        OpKind::Rotate { angle, .. } => f(angle),
-                        OpKind::Place { at, .. } => pose(at, f),
+                        OpKind::Rotate { angle, speed, .. } => {
+                            f(angle);
+                            speed.iter_mut().for_each(&mut *f);
+                        }
+                        OpKind::Place {
+                            at,
+                            along,
+                            from,
+                            depart,
+                            speed,
+                            ..
+                        } => {
+                            pose(at, f);
+                            if let Some(Direction {
+                                dir: JointAxis::Vector(p),
+                                ..
+                            }) = along
+                            {
+                                point3(p, f);
+                            }
+                            [from, depart, speed]
+                                .into_iter()
+                                .flatten()
+                                .for_each(&mut *f);
+                        }
                     }
                 }
             }
@@ -38,6 +70,21 @@ pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
 pub(super) enum Use {
     MoveTarget,
     Other,
+}
+
+/// Call `f` on every insertion direction of the file, in source order.
+pub(super) fn directions(file: &mut File, f: &mut dyn FnMut(&mut Direction)) {
+    for item in &mut file.items {
+        let Item::Program(p) = item else { continue };
+        for op in p.tasks.iter_mut().flat_map(|t| &mut t.ops) {
+            if let OpKind::Place {
+                along: Some(along), ..
+            } = &mut op.kind
+            {
+                f(along);
+            }
+        }
+    }
 }
 
 /// Call `f` on every pose of the file, in source order.

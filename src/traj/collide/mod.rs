@@ -717,21 +717,30 @@ impl<'w, 'a> Checker<'w, 'a> {
 
     /// Whether the carried part touches `o` where the step starts or ends
     /// its contact: in its stock pose while grasped and lifted, in its goal
-    /// while inserted.
+    /// while inserted, where a descent ends (a side insertion's start, on
+    /// what the part slides along). A descent into what the part only meets
+    /// in its goal is checked: it comes down beside the goal, not into it.
     fn touching(&self, step: &Step, o: Obstacle) -> bool {
         let Some(p) = step.carried else {
             return false;
         };
         let pose = match step.kind {
-            StepKind::Grasp | StepKind::Lift => self.model.parts[p.0].stock,
-            StepKind::Descend | StepKind::Insert => self.scene.shapes[p.0].final_pose,
+            StepKind::Grasp | StepKind::Lift => shapes::pose_iso(&self.model.parts[p.0].stock),
+            StepKind::Insert => shapes::pose_iso(&self.scene.shapes[p.0].final_pose),
+            StepKind::Descend => {
+                let t = &step.target;
+                let tool = Isometry::from_parts(
+                    t.translation,
+                    nalgebra::UnitQuaternion::from_rotation_matrix(&t.rotation),
+                );
+                tool * held(&self.scene.shapes[p.0].grasp.point)
+            }
             _ => return false,
         };
         let (Some(solid), Some((other, at))) = (&self.parts[p.0], self.standing(o)) else {
             return false;
         };
-        query::distance(&shapes::pose_iso(&pose), &*solid.shape, &at, &*other.shape)
-            .is_ok_and(|d| d <= TOUCH)
+        query::distance(&pose, &*solid.shape, &at, &*other.shape).is_ok_and(|d| d <= TOUCH)
     }
 
     fn standing(&self, o: Obstacle) -> Option<(&shapes::Solid, Isometry<f64>)> {
