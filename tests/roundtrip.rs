@@ -328,10 +328,23 @@ fn csg() -> BoxedStrategy<Csg> {
                 lhs: Box::new(lhs),
                 rhs: Box::new(rhs),
             }),
-            (inner, transform).prop_map(|(solid, transform)| CsgKind::Transformed {
+            (inner.clone(), transform).prop_map(|(solid, transform)| CsgKind::Transformed {
                 solid: Box::new(solid),
                 transform,
             }),
+            (
+                inner,
+                quantity(),
+                prop_oneof![
+                    point3().prop_map(|step| PatternKind::Linear { step }),
+                    quantity().prop_map(|radius| PatternKind::Polar { radius }),
+                ]
+            )
+                .prop_map(|(solid, count, kind)| CsgKind::Pattern(Pattern {
+                    kind,
+                    solid: Box::new(solid),
+                    count,
+                })),
         ]
         .prop_map(|kind| Csg { kind, span: S })
     })
@@ -531,10 +544,12 @@ fn operation() -> BoxedStrategy<Operation> {
         ],
         prop::option::of(name()),
     )
-        .prop_map(|(dir, frame)| Direction {
-            dir,
-            frame,
-            span: S,
+        .prop_map(|(dir, frame)| {
+            Box::new(Direction {
+                dir,
+                frame,
+                span: S,
+            })
         });
     let kind = prop_oneof![
         (name(), q(), q(), q()).prop_map(|(part, approach, depart, speed)| OpKind::Pick {

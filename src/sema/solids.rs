@@ -108,6 +108,8 @@ impl<'a> Solids<'a> {
                 .primitive(&p.kind, errors)
                 .map(|solid| Resolved::new(solid, 1)),
             CsgKind::Ref(name) => self.reference(&name.name, name.span, stack, errors),
+            // Elaboration has made every pattern the union of its copies.
+            CsgKind::Pattern(_) => None,
             CsgKind::Boolean { op, lhs, rhs } => {
                 let lhs = self.resolve_in(lhs, stack, errors);
                 let rhs = self.resolve_in(rhs, stack, errors);

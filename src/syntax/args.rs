@@ -4,13 +4,14 @@
 //! misspelt or missing argument gets a precise diagnostic here rather than a
 //! bare "expected …" from the parser.
 
-use super::ast::{Ident, Polygon, PrimitiveKind, Quantity, Span};
+use super::ast::{Ident, PatternKind, Point3, Polygon, PrimitiveKind, Quantity, Span};
 use super::error::SyntaxError;
 use crate::suggest;
 
 pub(crate) enum ArgValue {
     Quantity(Quantity),
     Polygon(Polygon),
+    Point(Point3),
 }
 
 pub(crate) struct PrimitiveArgs {
@@ -24,6 +25,7 @@ pub(crate) struct PrimitiveArgs {
 enum Kind {
     Length,
     Polygon,
+    Point,
 }
 
 struct Param {
@@ -76,8 +78,38 @@ const PRISM: &[Param] = &[
     },
 ];
 
+const LINEAR: &[Param] = &[
+    Param {
+        name: "n",
+        what: "number of copies `n`",
+        kind: Kind::Length,
+    },
+    Param {
+        name: "step",
+        what: "step between copies",
+        kind: Kind::Point,
+    },
+];
+
+const POLAR: &[Param] = &[
+    Param {
+        name: "n",
+        what: "number of copies `n`",
+        kind: Kind::Length,
+    },
+    Param {
+        name: "r",
+        what: "radius `r`",
+        kind: Kind::Length,
+    },
+];
+
 fn usage(primitive: &str) -> &'static str {
     match primitive {
+        "linear" => {
+            "write `linear(SOLID, n: copies, step: (x, y, z))`, e.g. `linear(Hole, n: 4, step: (40, 0, 0))`"
+        }
+        "polar" => "write `polar(SOLID, n: copies, r: radius)`, e.g. `polar(Hole, n: 6, r: 40)`",
         "box" => "write `box(x, y, z)`, e.g. `box(40, 40, 20)`",
         "cylinder" => "write `cylinder(r: radius, h: height)`, e.g. `cylinder(r: 5, h: 10)`",
         _ => {
@@ -90,6 +122,8 @@ fn expected(primitive: &str) -> &'static str {
     match primitive {
         "box" => "three sizes",
         "cylinder" => "a radius `r` and a height `h`",
+        "linear" => "a number of copies `n` and a `step`",
+        "polar" => "a number of copies `n` and a radius `r`",
         _ => "a polygon and a height `h`",
     }
 }
@@ -116,6 +150,22 @@ impl PrimitiveArgs {
             polygon: points.polygon(),
             height: h.quantity(),
         })
+    }
+
+    /// A pattern's count and kind (its solid is not an argument here).
+    pub fn into_pattern(self, linear: bool) -> Result<(Quantity, PatternKind), Vec<SyntaxError>> {
+        if linear {
+            let [n, step] = self.bind("linear", LINEAR)?;
+            Ok((n.quantity(), PatternKind::Linear { step: step.point() }))
+        } else {
+            let [n, r] = self.bind("polar", POLAR)?;
+            Ok((
+                n.quantity(),
+                PatternKind::Polar {
+                    radius: r.quantity(),
+                },
+            ))
+        }
     }
 
     /// Match positional arguments in order and named ones by name.
@@ -167,6 +217,7 @@ impl PrimitiveArgs {
             let kind = match value {
                 ArgValue::Quantity(_) => Kind::Length,
                 ArgValue::Polygon(_) => Kind::Polygon,
+                ArgValue::Point(_) => Kind::Point,
             };
             if kind != param.kind {
                 errors.push(SyntaxError::UnexpectedArgument {
@@ -213,6 +264,21 @@ impl ArgValue {
         match self {
             ArgValue::Quantity(q) => q,
             ArgValue::Polygon(p) => Quantity::literal(0.0, None, p.span),
+            ArgValue::Point(p) => Quantity::literal(0.0, None, p.span),
+        }
+    }
+
+    fn point(self) -> Point3 {
+        match self {
+            ArgValue::Point(p) => p,
+            ArgValue::Quantity(q) => Point3 {
+                coords: std::array::from_fn(|_| Quantity::literal(0.0, None, q.span)),
+                span: q.span,
+            },
+            ArgValue::Polygon(p) => Point3 {
+                coords: std::array::from_fn(|_| Quantity::literal(0.0, None, p.span)),
+                span: p.span,
+            },
         }
     }
 
@@ -222,6 +288,10 @@ impl ArgValue {
             ArgValue::Quantity(q) => Polygon {
                 points: Vec::new(),
                 span: q.span,
+            },
+            ArgValue::Point(p) => Polygon {
+                points: Vec::new(),
+                span: p.span,
             },
         }
     }

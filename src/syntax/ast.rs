@@ -153,6 +153,35 @@ pub enum CsgKind {
         solid: Box<Csg>,
         transform: Transform,
     },
+    /// `linear(S, n: 4, step: (40, 0, 0))`, `polar(S, n: 6, r: 40)`.
+    Pattern(Pattern),
+}
+
+/// Copies of a solid: the union of `count` of them, placed by the pattern.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pattern {
+    pub kind: PatternKind,
+    pub solid: Box<Csg>,
+    /// `n`: how many copies (the first in the solid's own place).
+    pub count: Quantity,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PatternKind {
+    /// Each copy `step` from the one before.
+    Linear { step: Point3 },
+    /// On a circle of radius `radius` about z, a turn of 360°/n apart, the
+    /// first on +x.
+    Polar { radius: Quantity },
+}
+
+impl PatternKind {
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            PatternKind::Linear { .. } => "linear",
+            PatternKind::Polar { .. } => "polar",
+        }
+    }
 }
 
 /// A primitive solid, in its own frame.
@@ -465,7 +494,7 @@ pub enum OpKind {
         part: Ident,
         supports: Vec<Ident>,
         at: Pose,
-        along: Option<Direction>,
+        along: Option<Box<Direction>>,
         from: Option<Quantity>,
         compliance: bool,
         depart: Option<Quantity>,

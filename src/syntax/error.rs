@@ -413,6 +413,8 @@ fn describe(rule: Rule) -> Option<&'static str> {
         union_op | difference_op | intersection_op => "an operator (`+`, `-` or `&`)",
         placement => "`@`",
         primitive | primitive_name => "a primitive (`box`, `cylinder` or `prism`)",
+        pattern | pattern_name => "a pattern (`linear` or `polar`)",
+        kw_polar => "`polar`",
         argument => "an argument",
         polygon => "a polygon such as `[(0, 0), (10, 0), (0, 10)]`",
         translate | kw_translate => "`translate`",

@@ -579,7 +579,7 @@ impl Builder<'_> {
                 let at = self.pose(k.expect(Rule::pose)?)?;
                 let along = k
                     .optional(Rule::along)
-                    .map(|a| self.direction(a))
+                    .map(|a| self.direction(a).map(Box::new))
                     .transpose()?;
                 OpKind::Place {
                     part,
@@ -682,6 +682,7 @@ impl Builder<'_> {
                 1,
             )),
             Rule::csg => self.csg_deep(pair),
+            Rule::pattern => self.pattern(pair),
             _ => Err(unexpected(&pair, "an expression")),
         }
     }
@@ -691,19 +692,7 @@ impl Builder<'_> {
         let mut k = kids(pair);
         let name = k.expect(Rule::primitive_name)?;
         let name_span = self.span(&name);
-        let mut args = Vec::new();
-        for arg in k {
-            let arg_span = self.span(&arg);
-            let mut ak = kids(arg);
-            let label = ak.optional(Rule::ident).map(|p| self.ident(p));
-            let value = match ak.next() {
-                Some(v) if v.as_rule() == Rule::polygon => ArgValue::Polygon(self.polygon(v)?),
-                Some(v) if v.as_rule() == Rule::quantity => ArgValue::Quantity(self.quantity(v)?),
-                Some(v) => return Err(unexpected(&v, "an argument")),
-                None => return Err(SyntaxError::malformed("empty argument", arg_span)),
-            };
-            args.push((label, value, arg_span));
-        }
+        let args = self.arguments(k)?;
         let args = PrimitiveArgs {
             primitive_span: name_span,
             call_span: span,
@@ -722,6 +711,69 @@ impl Builder<'_> {
             }
         });
         Ok(Primitive { kind, span })
+    }
+
+    /// The arguments of a call: each's label, if any, value and span.
+    fn arguments(&self, k: Children<'_>) -> Result<Vec<(Option<Ident>, ArgValue, Span)>> {
+        let mut args = Vec::new();
+        for arg in k {
+            let arg_span = self.span(&arg);
+            let mut ak = kids(arg);
+            let label = ak.optional(Rule::ident).map(|p| self.ident(p));
+            let value = match ak.next() {
+                Some(v) if v.as_rule() == Rule::polygon => ArgValue::Polygon(self.polygon(v)?),
+                Some(v) if v.as_rule() == Rule::point3 => ArgValue::Point(self.point3(v)?),
+                Some(v) if v.as_rule() == Rule::quantity => ArgValue::Quantity(self.quantity(v)?),
+                Some(v) => return Err(unexpected(&v, "an argument")),
+                None => return Err(SyntaxError::malformed("empty argument", arg_span)),
+            };
+            args.push((label, value, arg_span));
+        }
+        Ok(args)
+    }
+
+    /// `linear(S, n: 4, step: (40, 0, 0))`: the pattern, a level deeper than
+    /// its solid.
+    fn pattern(&self, pair: Pair<'_, Rule>) -> Result<(Csg, usize)> {
+        let span = self.span(&pair);
+        let mut k = kids(pair);
+        let name = k.expect(Rule::pattern_name)?;
+        let name_span = self.span(&name);
+        let (solid, depth) = self.csg_deep(k.expect(Rule::csg)?)?;
+        if depth + 1 > MAX_CSG_DEPTH {
+            return Err(SyntaxError::ExpressionTooDeep {
+                limit: MAX_CSG_DEPTH,
+                span,
+            });
+        }
+        let args = PrimitiveArgs {
+            primitive_span: name_span,
+            call_span: span,
+            args: self.arguments(k)?,
+        };
+        let (count, kind) = args
+            .into_pattern(name.as_str() == "linear")
+            .unwrap_or_else(|errors| {
+                self.errors.borrow_mut().extend(errors);
+                (
+                    Quantity::literal(1.0, None, span),
+                    PatternKind::Polar {
+                        radius: Quantity::literal(0.0, None, span),
+                    },
+                )
+            });
+        let pattern = Pattern {
+            kind,
+            solid: Box::new(solid),
+            count,
+        };
+        Ok((
+            Csg {
+                kind: CsgKind::Pattern(pattern),
+                span,
+            },
+            depth + 1,
+        ))
     }
 
     fn polygon(&self, pair: Pair<'_, Rule>) -> Result<Polygon> {

@@ -488,6 +488,16 @@ fn csg_into(out: &mut String, csg: &Csg, context: u8) {
             csg_into(out, solid, u8::MAX);
             write!(out, " @ {}", transform_text(transform)).ok();
         }
+        CsgKind::Pattern(p) => {
+            write!(out, "{}(", p.kind.keyword()).ok();
+            csg_into(out, &p.solid, 0);
+            write!(out, ", n: {}", quantity(&p.count)).ok();
+            match &p.kind {
+                PatternKind::Linear { step } => write!(out, ", step: {})", point3(step)),
+                PatternKind::Polar { radius } => write!(out, ", r: {})", quantity(radius)),
+            }
+            .ok();
+        }
     }
 }
 

@@ -313,6 +313,7 @@ mod tests {
             kind: crate::traj::steps::StepKind::Transfer,
             target: Frame::identity(),
             path: PathKind::Linear { scale: 1.0 },
+            speed: 1.0,
             carried: None,
             gripper: None,
             task_label: "A".into(),

@@ -3,7 +3,8 @@
 //! A workcell written in several blocks of one name (a shared cell
 //! included, then the program's stocks) is made one, its members in order.
 //! Constants and expressions are evaluated with their dimensions
-//! ([`eval`]), and poses written in frames taken to the world ([`frames`]).
+//! ([`eval`]), patterns made the unions of their copies ([`patterns`]), and
+//! poses written in frames taken to the world ([`frames`]).
 //! The file as written is kept for the printer (`fmt`, `resequence` print
 //! what the user wrote); the rest of `sema` reads the elaborated copy, in
 //! which every quantity is a literal in the file's units and every pose is
@@ -12,6 +13,7 @@
 
 mod eval;
 mod frames;
+mod patterns;
 mod walk;
 
 use super::error::SemaError;
@@ -49,6 +51,10 @@ pub(super) fn elaborate<'f>(
             .quantity(q, errors)
             .and_then(|v| evaluator.as_quantity(v, span, errors))
             .unwrap_or_else(|| Quantity::literal(f64::NAN, None, span));
+    });
+
+    walk::csgs(&mut core, &mut |csg| {
+        changed |= patterns::expand(csg, errors)
     });
 
     let mut frames = frames::Frames::new(&core, &evaluator.canon);

@@ -45,11 +45,7 @@ pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
                             ..
                         } => {
                             pose(at, f);
-                            if let Some(Direction {
-                                dir: JointAxis::Vector(p),
-                                ..
-                            }) = along
-                            {
+                            if let Some(JointAxis::Vector(p)) = along.as_mut().map(|d| &mut d.dir) {
                                 point3(p, f);
                             }
                             [from, depart, speed]
@@ -143,6 +139,31 @@ fn csg(c: &mut Csg, f: &mut dyn FnMut(&mut Quantity)) {
                 TransformKind::Translate(p) => point3(p, f),
                 TransformKind::Rotate { angle, .. } => f(angle),
             }
+        }
+        CsgKind::Pattern(p) => {
+            csg(&mut p.solid, f);
+            f(&mut p.count);
+            match &mut p.kind {
+                PatternKind::Linear { step } => point3(step, f),
+                PatternKind::Polar { radius } => f(radius),
+            }
+        }
+    }
+}
+
+/// Call `f` on every CSG expression of the file: solids', parts', tables'.
+pub(super) fn csgs(file: &mut File, f: &mut dyn FnMut(&mut Csg)) {
+    for item in &mut file.items {
+        match item {
+            Item::Solid(SolidDecl { body, .. }) | Item::Part(PartDecl { body, .. }) => f(body),
+            Item::Workcell(w) => {
+                for m in &mut w.members {
+                    if let MemberKind::Table { body, .. } = &mut m.kind {
+                        f(body);
+                    }
+                }
+            }
+            _ => {}
         }
     }
 }
