@@ -38,6 +38,10 @@ fn check_passes_on_every_example() {
         ("best7", 7, 4),
         ("worst7", 7, 4),
         ("pendulum", 9, 4),
+        ("sample4-parametric", 4, 4),
+        ("random8-parametric", 8, 4),
+        ("best7-parametric", 7, 4),
+        ("worst7-parametric", 7, 4),
         ("pendulum-parametric", 9, 4),
     ] {
         let path = format!("examples/{name}.asm");
@@ -751,44 +755,69 @@ fn sop_solves_tsplib_instances_exactly() {
 
 #[test]
 fn resequenced_programs_keep_the_include_and_equal_the_numeric_ones() {
-    // The parametric pendulum includes examples/cells/cranfield.asm: its
-    // re-ordered programs include it from where they are written, check
-    // clean there, and are the numeric pendulum's programs, to the index.
-    let (numeric, parametric) = (scratch("reseq-numeric"), scratch("reseq-parametric"));
-    for (file, dir) in [("pendulum", &numeric), ("pendulum-parametric", &parametric)] {
-        let out = dir.join("out");
-        let run = asmc(
-            &[
-                "resequence",
-                &format!("examples/{file}.asm"),
-                "--limit",
-                "3",
-                "-o",
-                out.to_str().expect("utf-8"),
-            ],
-            None,
+    // Each parametric example includes a cell: its re-ordered programs
+    // include it from where they are written, check clean there, and are the
+    // numeric example's programs, to the index.
+    for (name, cell) in [
+        ("sample4", "thesis"),
+        ("random8", "thesis"),
+        ("best7", "thesis"),
+        ("worst7", "thesis"),
+        ("pendulum", "cranfield"),
+    ] {
+        let (numeric, parametric) = (
+            scratch(&format!("reseq-{name}")),
+            scratch(&format!("reseq-{name}-parametric")),
         );
-        assert_eq!(
-            run.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&run.stderr)
-        );
-    }
-    let index = |dir: &Path| std::fs::read_to_string(dir.join("out/index.txt")).expect("an index");
-    assert_eq!(index(&numeric), index(&parametric));
-    for k in 1..=3 {
-        let program = parametric.join(format!("out/seq-000{k}.asm"));
-        let text = std::fs::read_to_string(&program).expect("a program");
-        // Rebased: the path climbs from the output directory to the cell.
-        assert!(text.contains("examples/cells/cranfield.asm\"\n"), "{text}");
-        assert!(!text.contains("include \"cells/cranfield.asm\""), "{text}");
-        let check = asmc(&["check", program.to_str().expect("utf-8")], None);
-        assert_eq!(
-            check.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&check.stderr)
-        );
+        for (file, dir) in [
+            (name.to_string(), &numeric),
+            (format!("{name}-parametric"), &parametric),
+        ] {
+            let out = dir.join("out");
+            let run = asmc(
+                &[
+                    "resequence",
+                    &format!("examples/{file}.asm"),
+                    "--limit",
+                    "3",
+                    "-o",
+                    out.to_str().expect("utf-8"),
+                ],
+                None,
+            );
+            assert_eq!(
+                run.status.code(),
+                Some(0),
+                "{}",
+                String::from_utf8_lossy(&run.stderr)
+            );
+        }
+        let index =
+            |dir: &Path| std::fs::read_to_string(dir.join("out/index.txt")).expect("an index");
+        assert_eq!(index(&numeric), index(&parametric), "{name}");
+        for k in 1..=3 {
+            let program = parametric.join(format!("out/seq-000{k}.asm"));
+            let Ok(text) = std::fs::read_to_string(&program) else {
+                // best7 has one feasible program.
+                assert!(k > 1, "{name}: no first program");
+                continue;
+            };
+            // Rebased: the path climbs from the output directory to the cell.
+            assert!(
+                text.contains(&format!("examples/cells/{cell}.asm\"\n")),
+                "{text}"
+            );
+            assert!(
+                !text.contains(&format!("include \"cells/{cell}.asm\"")),
+                "{text}"
+            );
+            let check = asmc(&["check", program.to_str().expect("utf-8")], None);
+            assert_eq!(
+                check.status.code(),
+                Some(0),
+                "{}",
+                String::from_utf8_lossy(&check.stderr)
+            );
+        }
     }
 }

@@ -84,24 +84,30 @@ fn every_example_checks_clean() {
 }
 
 #[test]
-fn parametric_pendulum_is_the_numeric_one() {
-    // Constants, expressions and frames elaborate to exactly the numbers of
-    // the numeric original: the same model, to the last bit.
-    let numeric = model("pendulum");
-    let path = format!(
-        "{}/examples/pendulum-parametric.asm",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).expect("example is readable");
-    // Through the driver, which reads the cell it includes.
-    let checked = asmc::check(&asmc::diagnostics::SourceFile::new(path, text));
-    assert!(
-        checked.diagnostics.is_empty(),
-        "{} diagnostics",
-        checked.diagnostics.len()
-    );
-    let parametric = checked.model.expect("a model");
-    assert!(asmc::syntax::eq_ignoring_spans(&numeric, &parametric));
+fn the_parametric_examples_are_the_numeric_ones() {
+    // Constants, expressions, frames and an included cell elaborate to
+    // exactly the numbers of the numeric originals: the same model, to the
+    // last bit, for each of the five.
+    for name in ["sample4", "random8", "best7", "worst7", "pendulum"] {
+        let numeric = model(name);
+        let path = format!(
+            "{}/examples/{name}-parametric.asm",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(&path).expect("example is readable");
+        // Through the driver, which reads the cell it includes.
+        let checked = asmc::check(&asmc::diagnostics::SourceFile::new(path, text));
+        assert!(
+            checked.diagnostics.is_empty(),
+            "{name}: {} diagnostics",
+            checked.diagnostics.len()
+        );
+        let parametric = checked.model.expect("a model");
+        assert!(
+            asmc::syntax::eq_ignoring_spans(&numeric, &parametric),
+            "{name}"
+        );
+    }
 }
 
 /// The model of a source text that must check clean.
