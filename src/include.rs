@@ -119,19 +119,10 @@ impl Reader<'_> {
                 continue;
             }
             self.seen.push(canonical.clone());
-            let text = match std::fs::read(&canonical) {
-                Ok(bytes) => match String::from_utf8(bytes) {
-                    Ok(text) => text
-                        .strip_prefix('\u{feff}')
-                        .map(str::to_string)
-                        .unwrap_or(text),
-                    Err(_) => {
-                        self.errors.push(unreadable("it is not UTF-8 text".into()));
-                        continue;
-                    }
-                },
-                Err(e) => {
-                    self.errors.push(unreadable(crate::io::reason(&e)));
+            let text = match read(&canonical, self.next_base) {
+                Ok(text) => text,
+                Err(reason) => {
+                    self.errors.push(unreadable(reason));
                     continue;
                 }
             };
@@ -180,6 +171,44 @@ fn files_from(item: &mut Item, dir: &Path) {
             file.value = path.display().to_string();
         }
     }
+}
+
+/// The most bytes one included file may have.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
+/// The most bytes all the files of a program may have together: their
+/// offsets are spans' 32 bits.
+const MAX_TOTAL_BYTES: usize = 1 << 31;
+
+/// The text of an included file that starts at offset `base`, or why not:
+/// only a regular file is opened (a FIFO or a device would block or never
+/// end), and its size is bounded before and while it is read.
+fn read(path: &Path, base: usize) -> Result<String, String> {
+    use std::io::Read;
+    let metadata = std::fs::metadata(path).map_err(|e| crate::io::reason(&e))?;
+    if !metadata.is_file() {
+        return Err("it is not a regular file".into());
+    }
+    let too_large = |bytes: u64| format!("it is {bytes} bytes, over the limit of 64 MiB");
+    if metadata.len() > MAX_FILE_BYTES {
+        return Err(too_large(metadata.len()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| crate::io::reason(&e))?;
+    let mut bytes = Vec::with_capacity(metadata.len() as usize);
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| crate::io::reason(&e))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large(bytes.len() as u64));
+    }
+    if base + bytes.len() > MAX_TOTAL_BYTES {
+        return Err("the program's files together are over 2 GiB".into());
+    }
+    let mut text = String::from_utf8(bytes).map_err(|_| "it is not UTF-8 text".to_string())?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
 }
 
 fn same_units(a: &UnitsDecl, b: &UnitsDecl) -> bool {
