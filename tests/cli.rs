@@ -821,3 +821,30 @@ fn resequenced_programs_keep_the_include_and_equal_the_numeric_ones() {
         }
     }
 }
+
+#[test]
+fn check_json_points_into_the_included_file() {
+    // The misspelt constant is in the included file: the diagnostic names
+    // that file, with offsets, line and column in it.
+    let out = asmc(
+        &[
+            "check",
+            "--format",
+            "json",
+            "tests/ui/sema/include_error_inside.asm",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let d = &json[0];
+    assert_eq!(d["code"], "asmc::E0101");
+    assert_eq!(d["file"], "tests/ui/sema/included/parts.asm");
+    assert_eq!(
+        (d["line"].as_u64(), d["column"].as_u64()),
+        (Some(3), Some(14))
+    );
+    let text = std::fs::read_to_string("tests/ui/sema/included/parts.asm").expect("readable");
+    let [start, end] = [0, 1].map(|i| d["span"][i].as_u64().expect("offset") as usize);
+    assert_eq!(&text[start..end], "pich");
+}
