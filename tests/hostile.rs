@@ -842,3 +842,28 @@ fn brick_walls_of_50_200_and_1000_list_and_resequence_what_they_produce() {
         let _ = std::fs::remove_dir_all(&out);
     }
 }
+
+#[test]
+fn chains_of_forty_thousand_constants_or_frames_are_e0109() {
+    // Each link is a level of recursion: past 32 768 the chain is refused,
+    // at its 32 769th name, in linear time.
+    let n = 40_000;
+    let mut consts = vec!["units mm deg".to_string()];
+    consts.extend((0..n).map(|i| format!("const c{i} = c{} + 1 mm", i + 1)));
+    consts.push(format!("const c{n} = 0 mm"));
+    consts.push("part P = box(c0, 10, 10)".into());
+    hostile("const_chain", &consts.join("\n"), &["check"]).assert_error("asmc::E0109");
+    let mut frames = vec!["units mm deg".to_string()];
+    frames.extend((0..n).map(|i| format!("frame F{i} at (1, 0, 0) in F{}", i + 1)));
+    frames.push(format!("frame F{n} at (0, 0, 0)"));
+    hostile("frame_chain", &frames.join("\n"), &["check"]).assert_error("asmc::E0109");
+}
+
+#[test]
+fn a_pattern_of_a_thousand_copies_of_patterns_is_bounded() {
+    // 1000 × 1000 copies would be a million primitives: refused as too large
+    // a solid (E0167), not built.
+    let source = "units mm deg\nsolid Pin = cylinder(r: 1, h: 5)\n\
+        part P = box(10, 10, 1) + linear(linear(Pin, n: 1000, step: (3, 0, 0)), n: 1000, step: (0, 3, 0))\n";
+    hostile("pattern_of_patterns", source, &["check"]).assert_error("asmc::E0167");
+}

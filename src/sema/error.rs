@@ -105,6 +105,19 @@ pub enum SemaError {
         help: String,
     },
 
+    #[error("the {kind} `{name}` is defined through more than {limit} others")]
+    #[diagnostic(
+        code(asmc::E0109),
+        help("each is defined by the next one; define them with fewer names in between")
+    )]
+    ChainTooLong {
+        kind: &'static str,
+        name: String,
+        limit: usize,
+        #[label("the chain of definitions from here is too long")]
+        span: Span,
+    },
+
     #[error("`{part}` is never placed, so it has no frame to write a pose in")]
     #[diagnostic(
         code(asmc::E0107),

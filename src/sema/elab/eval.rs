@@ -14,7 +14,7 @@ use crate::base::number;
 use crate::suggest;
 use crate::syntax::Span;
 use crate::syntax::ast::{ArithOp, BaseUnit, ConstDecl, Expr, ExprKind, Ident, Quantity, Unit};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::f64::consts::PI;
 
 /// Powers of length, angle and time.
@@ -229,6 +229,10 @@ fn convert(value: f64, from: BaseUnit, to: BaseUnit) -> f64 {
     }
 }
 
+/// The longest chain of constants, each defined through the next: every
+/// link is a level of recursion (of under 2 KB; the phases have 512 MB).
+pub(super) const MAX_CHAIN: usize = 32_768;
+
 /// The functions of the language: name, arguments (`None`: one or more).
 const FUNCTIONS: [(&str, Option<usize>); 11] = [
     ("sqrt", Some(1)),
@@ -265,8 +269,9 @@ pub(super) struct Evaluator<'f, 'u> {
     decls: HashMap<&'f str, &'f ConstDecl>,
     /// Evaluated constants: `None` for one that failed (reported once).
     values: HashMap<&'f str, Option<Value>>,
-    /// The constants being evaluated, innermost last.
+    /// The constants being evaluated, innermost last, and as a set.
     stack: Vec<&'f str>,
+    active: HashSet<&'f str>,
 }
 
 impl<'f, 'u> Evaluator<'f, 'u> {
@@ -303,6 +308,7 @@ impl<'f, 'u> Evaluator<'f, 'u> {
             decls: map,
             values: HashMap::new(),
             stack: Vec::new(),
+            active: HashSet::new(),
         }
     }
 
@@ -316,8 +322,10 @@ impl<'f, 'u> Evaluator<'f, 'u> {
             return *done;
         }
         self.stack.push(name);
+        self.active.insert(name);
         let value = self.quantity(&decl.value, errors);
         self.stack.pop();
+        self.active.remove(name);
         self.values.insert(name, value);
         value
     }
@@ -369,7 +377,23 @@ impl<'f, 'u> Evaluator<'f, 'u> {
             });
             return None;
         };
-        if let Some(at) = self.stack.iter().position(|s| *s == key) {
+        if self.stack.len() >= MAX_CHAIN {
+            errors.push(SemaError::ChainTooLong {
+                kind: "constant",
+                name: key.to_string(),
+                limit: MAX_CHAIN,
+                span: name.span,
+            });
+            return None;
+        }
+        // The stack is searched only for a name on it (a cycle), so that a
+        // long chain of constants is not quadratic.
+        if let Some(at) = self
+            .active
+            .contains(key)
+            .then(|| self.stack.iter().position(|s| *s == key))
+            .flatten()
+        {
             errors.push(SemaError::cycle(
                 "constant",
                 key,

@@ -40,7 +40,10 @@ pub(super) struct Frames<'c> {
     sources: HashMap<String, Source>,
     /// Frames taken to the world: `None` for one that failed (reported once).
     world: HashMap<String, Option<World>>,
+    /// The frames being taken to the world, innermost last, and as a set
+    /// (the stack is searched only for a cycle).
     stack: Vec<String>,
+    active: std::collections::HashSet<String>,
     /// The names a pose may be written in, for "did you mean".
     names: Vec<String>,
 }
@@ -83,6 +86,7 @@ impl<'c> Frames<'c> {
             sources,
             world: HashMap::new(),
             stack: Vec::new(),
+            active: Default::default(),
             names,
         }
     }
@@ -118,7 +122,21 @@ impl<'c> Frames<'c> {
         if let Some(done) = self.world.get(key) {
             return *done;
         }
-        if let Some(at) = self.stack.iter().position(|s| s == key) {
+        if self.stack.len() >= super::eval::MAX_CHAIN {
+            errors.push(SemaError::ChainTooLong {
+                kind: "frame",
+                name: key.to_string(),
+                limit: super::eval::MAX_CHAIN,
+                span: name.span,
+            });
+            return None;
+        }
+        if let Some(at) = self
+            .active
+            .contains(key)
+            .then(|| self.stack.iter().position(|s| s == key))
+            .flatten()
+        {
             let path: Vec<&str> = self.stack[at..].iter().map(String::as_str).collect();
             errors.push(SemaError::cycle("frame", key, &path, name.span));
             let failed = self.stack.split_off(at);
@@ -129,8 +147,10 @@ impl<'c> Frames<'c> {
             return None;
         }
         self.stack.push(key.to_string());
+        self.active.insert(key.to_string());
         let world = self.world_of(&pose, Use::Other, errors);
         self.stack.pop();
+        self.active.remove(key);
         // A cycle through this frame has recorded it failed meanwhile.
         let world = if self.world.get(key) == Some(&None) {
             None

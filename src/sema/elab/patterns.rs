@@ -7,6 +7,7 @@
 //! is balanced, so that a pattern of a thousand copies is ten levels deep.
 
 use crate::sema::error::SemaError;
+use crate::sema::solids::MAX_EXPANDED_NODES;
 use crate::syntax::Span;
 use crate::syntax::ast::{
     Axis, BaseUnit, BoolOp, Csg, CsgKind, Dim, PatternKind, Point3, Quantity, Transform,
@@ -26,7 +27,20 @@ pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) -> bool {
         CsgKind::Pattern(p) => {
             expand(&mut p.solid, errors);
             let span = csg.span;
-            let copies = match count(&p.count, errors) {
+            // A pattern past the size of a solid is refused before it is built.
+            let n = count(&p.count, errors).filter(|&n| {
+                let total = nodes(&p.solid).saturating_mul(n as u64 + 2);
+                let fits = total <= MAX_EXPANDED_NODES;
+                if !fits {
+                    errors.push(SemaError::SolidTooLarge {
+                        nodes: total,
+                        limit: MAX_EXPANDED_NODES,
+                        span,
+                    });
+                }
+                fits
+            });
+            let copies = match n {
                 Some(n) => (0..n)
                     .map(|k| copy(&p.solid, &p.kind, k, n, span))
                     .collect(),
@@ -36,6 +50,16 @@ pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) -> bool {
             *csg = union(copies, span);
             true
         }
+    }
+}
+
+/// The nodes of a tree as written (a named solid counts one).
+fn nodes(c: &Csg) -> u64 {
+    match &c.kind {
+        CsgKind::Primitive(_) | CsgKind::Ref(_) => 1,
+        CsgKind::Boolean { lhs, rhs, .. } => 1 + nodes(lhs) + nodes(rhs),
+        CsgKind::Transformed { solid, .. } => 1 + nodes(solid),
+        CsgKind::Pattern(p) => 1 + nodes(&p.solid),
     }
 }
 
