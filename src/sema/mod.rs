@@ -78,7 +78,7 @@ pub fn analyse_in(file: &File, dir: Option<&std::path::Path>) -> Analysis {
     let mut errors = Vec::new();
     let units = units::Units::from_decl(file.units.as_ref(), &mut errors);
     let core = elab::elaborate(file, &units, &mut errors);
-    let file = &*core;
+    let file = &core;
 
     let Declared {
         solids,

@@ -19,15 +19,10 @@ mod walk;
 use super::error::SemaError;
 use super::units::Units;
 use crate::syntax::ast::{File, Item, Quantity};
-use std::borrow::Cow;
 
-/// The file with its constants, expressions and frames resolved; the file
-/// itself when it uses none.
-pub(super) fn elaborate<'f>(
-    file: &'f File,
-    units: &Units,
-    errors: &mut Vec<SemaError>,
-) -> Cow<'f, File> {
+/// The file with its workcell blocks joined, its constants, expressions,
+/// patterns and frames resolved.
+pub(super) fn elaborate(file: &File, units: &Units, errors: &mut Vec<SemaError>) -> File {
     let consts = file.items.iter().filter_map(|item| match item {
         Item::Const(c) => Some(c),
         _ => None,
@@ -40,49 +35,27 @@ pub(super) fn elaborate<'f>(
     }
 
     let mut core = file.clone();
-    let mut changed = continue_workcells(&mut core);
+    continue_workcells(&mut core);
     walk::quantities(&mut core, &mut |q: &mut Quantity| {
-        if q.expr.is_none() {
-            return;
+        if q.expr.is_some() {
+            let span = q.span;
+            *q = evaluator
+                .quantity(q, errors)
+                .and_then(|v| evaluator.as_quantity(v, span, errors))
+                .unwrap_or_else(|| Quantity::literal(f64::NAN, None, span));
         }
-        changed = true;
-        let span = q.span;
-        *q = evaluator
-            .quantity(q, errors)
-            .and_then(|v| evaluator.as_quantity(v, span, errors))
-            .unwrap_or_else(|| Quantity::literal(f64::NAN, None, span));
     });
-
-    walk::csgs(&mut core, &mut |csg| {
-        changed |= patterns::expand(csg, errors)
-    });
-
+    walk::csgs(&mut core, &mut |csg| patterns::expand(csg, errors));
     let mut frames = frames::Frames::new(&core, &evaluator.canon);
-    walk::poses(&mut core, &mut |pose, use_| {
-        changed |= pose.frame.is_some();
-        frames.apply(pose, use_, errors);
-    });
-    walk::directions(&mut core, &mut |direction| {
-        changed |= direction.frame.is_some();
-        frames.turn(direction, errors);
-    });
-    if changed
-        || core
-            .items
-            .iter()
-            .any(|i| matches!(i, Item::Const(_) | Item::Frame(_)))
-    {
-        Cow::Owned(core)
-    } else {
-        Cow::Borrowed(file)
-    }
+    walk::poses(&mut core, &mut |pose, use_| frames.apply(pose, use_, errors));
+    walk::directions(&mut core, &mut |direction| frames.turn(direction, errors));
+    core
 }
 
 /// Join the blocks of a workcell written more than once under one name into
-/// the first; whether there were any.
-fn continue_workcells(file: &mut File) -> bool {
+/// the first.
+fn continue_workcells(file: &mut File) {
     let mut first: Vec<(String, usize)> = Vec::new();
-    let mut joined = false;
     let mut items = Vec::with_capacity(file.items.len());
     for item in std::mem::take(&mut file.items) {
         let Item::Workcell(w) = item else {
@@ -94,7 +67,6 @@ fn continue_workcells(file: &mut File) -> bool {
                 if let Item::Workcell(target) = &mut items[at] {
                     target.members.extend(w.members);
                 }
-                joined = true;
             }
             None => {
                 first.push((w.name.name.clone(), items.len()));
@@ -103,5 +75,4 @@ fn continue_workcells(file: &mut File) -> bool {
         }
     }
     file.items = items;
-    joined
 }

@@ -18,11 +18,14 @@ use crate::syntax::printer;
 /// The most copies a pattern makes.
 pub const MAX_COPIES: usize = 1_000;
 
-/// Expand every pattern in `csg`, innermost first; whether there was any.
-pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) -> bool {
+/// Expand every pattern in `csg`, innermost first.
+pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) {
     match &mut csg.kind {
-        CsgKind::Primitive(_) | CsgKind::Ref(_) => false,
-        CsgKind::Boolean { lhs, rhs, .. } => expand(lhs, errors) | expand(rhs, errors),
+        CsgKind::Primitive(_) | CsgKind::Ref(_) => {}
+        CsgKind::Boolean { lhs, rhs, .. } => {
+            expand(lhs, errors);
+            expand(rhs, errors);
+        }
         CsgKind::Transformed { solid, .. } => expand(solid, errors),
         CsgKind::Pattern(p) => {
             expand(&mut p.solid, errors);
@@ -48,7 +51,6 @@ pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) -> bool {
                 None => vec![(*p.solid).clone()],
             };
             *csg = union(copies, span);
-            true
         }
     }
 }
