@@ -1,5 +1,6 @@
 //! Syntax diagnostics (`asmc::E00xx`) and the pest → miette bridge.
 
+use super::blocks;
 use super::grammar::Rule;
 use super::span::Span;
 use crate::suggest;
@@ -18,6 +19,18 @@ pub enum SyntaxError {
         label: String,
         #[help]
         help: Option<String>,
+    },
+
+    #[error("the block of {what} is not closed")]
+    #[diagnostic(code(asmc::E0001))]
+    Unclosed {
+        what: String,
+        #[label("opened here, never closed")]
+        header: Span,
+        #[label("expected its `}}` before this")]
+        at: Option<Span>,
+        #[help]
+        help: String,
     },
 
     #[error("`{primitive}` has no argument `{name}`")]
@@ -176,6 +189,10 @@ impl SyntaxError {
         };
         match &mut self {
             SyntaxError::Parse { span, .. } | SyntaxError::NestingTooDeep { span, .. } => by(span),
+            SyntaxError::Unclosed { header, at, .. } => {
+                by(header);
+                at.iter_mut().for_each(by);
+            }
             _ => {}
         }
         self
@@ -185,6 +202,31 @@ impl SyntaxError {
         SyntaxError::Malformed {
             detail: detail.into(),
             span,
+        }
+    }
+
+    /// A block not closed before `offset`, where the parser found `found`.
+    fn unclosed(block: blocks::Unclosed, source: &str, offset: usize, found: &str) -> SyntaxError {
+        let (at, before) = if found.is_empty() {
+            (None, "the end of the file".to_string())
+        } else {
+            let line = source[..offset].matches('\n').count() + 1;
+            let span = Span::new(offset, offset + found.len());
+            (
+                Some(span),
+                format!("{} on line {line}", found_phrase(found)),
+            )
+        };
+        SyntaxError::Unclosed {
+            help: match block.missing {
+                1 => format!("add the `}}` that closes it before {before}"),
+                n => format!(
+                    "add the `}}` that closes it before {before}; the file has {n} more `{{` than `}}`"
+                ),
+            },
+            what: block.what,
+            header: block.header,
+            at,
         }
     }
 
@@ -221,6 +263,11 @@ impl SyntaxError {
             }
         }
         let found = found_at(source, offset);
+        if expected.iter().any(|e| e == "`}`")
+            && let Some(block) = blocks::unclosed_at(source, offset)
+        {
+            return SyntaxError::unclosed(block, source, offset, &found);
+        }
         // A word where a joint's kind or axis may stand is meant for one:
         // the rest of what could follow (its limits, the next member) is noise.
         if let pest::error::ErrorVariant::ParsingError { positives, .. } = &err.variant
@@ -308,16 +355,11 @@ fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option
     if found == ";" {
         return Some("remove the `;`: statements need no terminator".into());
     }
+    if let Some(help) = foreign_habit(source, offset, found, &wants) {
+        return Some(help);
+    }
     if found == "(" && wants("an operator (`+`, `-` or `&`)") {
-        let before = source[..offset].trim_end();
-        let word: String = before
-            .chars()
-            .rev()
-            .take_while(|c| c.is_alphanumeric() || *c == '_')
-            .collect::<Vec<_>>()
-            .into_iter()
-            .rev()
-            .collect();
+        let word = word_before(source, offset);
         if !word.is_empty() {
             let primitive = suggest::closest(&word, ["box", "cylinder", "prism"]);
             return Some(match primitive {
@@ -340,6 +382,96 @@ fn hint(source: &str, offset: usize, found: &str, expected: &[String]) -> Option
         }
     }
     None
+}
+
+/// A help for what other languages allow and this one writes otherwise:
+/// `#` comments, `'…'` strings, `.5` and `5.`, `name: value`, and
+/// `with compliance` before `along`.
+fn foreign_habit(
+    source: &str,
+    offset: usize,
+    found: &str,
+    wants: &dyn Fn(&str) -> bool,
+) -> Option<String> {
+    let after = &source[offset + found.len()..];
+    let line_after = after.split(['\n', '\r']).next().unwrap_or("");
+    let next_word = || {
+        line_after
+            .split(|c: char| c.is_whitespace() || c == ',' || c == ')')
+            .find(|w| !w.is_empty())
+            .unwrap_or("…")
+            .to_string()
+    };
+    let before = source[..offset].chars().next_back();
+    match found {
+        "#" => Some("comments are written `// …`, to the end of the line, or `/* … */`".into()),
+        "'" => Some(match line_after.find('\'') {
+            Some(end) => format!(
+                "descriptions are written in double quotes: `\"{}\"`",
+                &line_after[..end]
+            ),
+            None => "descriptions are written in double quotes: `\"…\"`".into(),
+        }),
+        "." => {
+            let digits: String = after.chars().take_while(char::is_ascii_digit).collect();
+            if !digits.is_empty() && !before.is_some_and(|c| c.is_ascii_digit() || c == '.') {
+                let sign = if before == Some('-') { "-" } else { "" };
+                return Some(format!(
+                    "a number starts with a digit: write `{sign}0.{digits}`"
+                ));
+            }
+            if digits.is_empty()
+                && before.is_some_and(|c| c.is_ascii_digit())
+                && !after.starts_with('.')
+            {
+                let whole = number_before(source, offset);
+                return Some(format!(
+                    "a number does not end with `.`: write `{whole}` (or `{whole}.0`)"
+                ));
+            }
+            None
+        }
+        ":" if !wants("`:`") => {
+            let word = word_before(source, offset);
+            (!word.is_empty() && !word.starts_with(|c: char| c.is_ascii_digit())).then(|| {
+                format!(
+                    "remove the `:`: a value follows its name directly, as in `{word} {}`",
+                    next_word()
+                )
+            })
+        }
+        "along" if source[..offset].trim_end().ends_with("with compliance") => Some(format!(
+            "`along` comes before `with compliance`: write `along {} with compliance`",
+            next_word()
+        )),
+        _ => None,
+    }
+}
+
+/// The name or keyword that ends just before `offset` (spaces between allowed).
+fn word_before(source: &str, offset: usize) -> String {
+    let before = source[..offset].trim_end();
+    before[tail_start(before, |c| c.is_alphanumeric() || c == '_')..].to_string()
+}
+
+/// Where the run of characters matching `keep` that ends `text` starts.
+fn tail_start(text: &str, keep: impl Fn(char) -> bool) -> usize {
+    text.char_indices()
+        .rev()
+        .find(|&(_, c)| !keep(c))
+        .map_or(0, |(i, c)| i + c.len_utf8())
+}
+
+/// The digits (and sign) that end at `offset`.
+fn number_before(source: &str, offset: usize) -> &str {
+    let before = &source[..offset];
+    let start = tail_start(before, |c| c.is_ascii_digit());
+    let start = if before[..start].ends_with('-') {
+        start - 1
+    } else {
+        start
+    };
+    &before[start..]
 }
 
 fn join_or(items: &[String]) -> String {

@@ -33,11 +33,9 @@ pub const MAX_EXPR_DEPTH: usize = 1_024;
 /// Brackets inside comments and strings do not count, as in the grammar: a
 /// string ends at its closing quote or at the end of its line.
 pub fn check_nesting(source: &str) -> Option<SyntaxError> {
-    let bytes = source.as_bytes();
     let mut depth = 0usize;
-    let mut i = 0;
-    while i < bytes.len() {
-        match bytes[i] {
+    for (i, bracket) in brackets(source) {
+        match bracket {
             b'(' | b'[' | b'{' => {
                 depth += 1;
                 if depth > MAX_NESTING {
@@ -47,26 +45,46 @@ pub fn check_nesting(source: &str) -> Option<SyntaxError> {
                     });
                 }
             }
-            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
-            b'/' if bytes.get(i + 1) == Some(&b'/') => {
-                i = find(bytes, i + 2, b"\n").unwrap_or(bytes.len());
-                continue;
-            }
-            b'/' if bytes.get(i + 1) == Some(&b'*') => {
-                i = find(bytes, i + 2, b"*/").map_or(bytes.len(), |end| end + 2);
-                continue;
-            }
-            b'"' => {
-                i += 1;
-                while i < bytes.len() && !matches!(bytes[i], b'"' | b'\n' | b'\r') {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            _ => {}
+            _ => depth = depth.saturating_sub(1),
         }
-        i += 1;
     }
     None
+}
+
+/// The brackets of `source` (`(`, `)`, `[`, `]`, `{`, `}`) with their byte
+/// offsets, outside comments and strings, as in the grammar: a string ends at
+/// its closing quote or at the end of its line.
+pub(super) fn brackets(source: &str) -> impl Iterator<Item = (usize, u8)> + '_ {
+    let bytes = source.as_bytes();
+    let mut i = 0;
+    std::iter::from_fn(move || {
+        while i < bytes.len() {
+            let at = i;
+            match bytes[i] {
+                b'(' | b')' | b'[' | b']' | b'{' | b'}' => {
+                    i += 1;
+                    return Some((at, bytes[at]));
+                }
+                b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                    i = find(bytes, i + 2, b"\n").unwrap_or(bytes.len());
+                    continue;
+                }
+                b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                    i = find(bytes, i + 2, b"*/").map_or(bytes.len(), |end| end + 2);
+                    continue;
+                }
+                b'"' => {
+                    i += 1;
+                    while i < bytes.len() && !matches!(bytes[i], b'"' | b'\n' | b'\r') {
+                        i += if bytes[i] == b'\\' { 2 } else { 1 };
+                    }
+                }
+                _ => {}
+            }
+            i += 1;
+        }
+        None
+    })
 }
 
 /// The first position at or after `from` where `needle` starts.

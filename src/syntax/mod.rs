@@ -7,6 +7,7 @@
 
 mod args;
 pub mod ast;
+mod blocks;
 mod children;
 mod comments;
 pub(crate) mod error;
