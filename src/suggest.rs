@@ -69,37 +69,46 @@ pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
     best.map(|(_, c)| c)
 }
 
-/// The Levenshtein distance of `a` and `b` if it is at most `limit`, else some
-/// number above `limit`: the rows stop once every cell of one exceeds it (no
-/// later cell can be smaller than the smallest of the row above).
+/// The optimal string alignment distance of `a` and `b` (Levenshtein's, with
+/// a swap of two adjacent characters costing one edit: `Blot1` is one edit
+/// from `Bolt1`) if it is at most `limit`, else some number above `limit`:
+/// the rows stop once every cell of two rows in a row exceeds it (a later cell
+/// comes from the row above, or from the one before it by a swap).
 fn bounded_distance(a: &[char], b: &[char], limit: usize) -> usize {
-    let mut row: Vec<usize> = (0..=b.len()).collect();
+    let mut before: Vec<usize> = vec![usize::MAX; b.len() + 1];
+    let mut above: Vec<usize> = (0..=b.len()).collect();
+    let mut row: Vec<usize> = vec![0; b.len() + 1];
+    let mut smallest_above = 0;
     for (i, ca) in a.iter().enumerate() {
-        let mut diagonal = row[0];
         row[0] = i + 1;
         let mut smallest = row[0];
         for (j, cb) in b.iter().enumerate() {
-            let above = row[j + 1];
-            row[j + 1] = if ca == cb {
-                diagonal
+            let mut d = if ca == cb {
+                above[j]
             } else {
-                1 + diagonal.min(above).min(row[j])
+                1 + above[j].min(above[j + 1]).min(row[j])
             };
-            smallest = smallest.min(row[j + 1]);
-            diagonal = above;
+            if i > 0 && j > 0 && *ca == b[j - 1] && a[i - 1] == *cb {
+                d = d.min(before[j - 1].saturating_add(1));
+            }
+            row[j + 1] = d;
+            smallest = smallest.min(d);
         }
-        if smallest > limit {
+        if smallest > limit && smallest_above > limit {
             return smallest;
         }
+        smallest_above = smallest;
+        std::mem::swap(&mut before, &mut above);
+        std::mem::swap(&mut above, &mut row);
     }
-    row[b.len()]
+    above[b.len()]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Levenshtein distance over chars.
+    /// The optimal string alignment distance over chars.
     fn distance(a: &str, b: &str) -> usize {
         let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
         bounded_distance(&a, &b, usize::MAX)
@@ -110,6 +119,11 @@ mod tests {
         assert_eq!(distance("kitten", "sitting"), 3);
         assert_eq!(distance("", "abc"), 3);
         assert_eq!(distance("Spacer1", "Spacer1"), 0);
+        // A swap of neighbours is one edit, not two.
+        assert_eq!(distance("Blot1", "Bolt1"), 1);
+        assert_eq!(distance("ab", "ba"), 1);
+        // Optimal string alignment edits no substring twice: `ca` → `abc` is 3.
+        assert_eq!(distance("ca", "abc"), 3);
     }
 
     #[test]
@@ -120,6 +134,9 @@ mod tests {
         );
         assert_eq!(closest("radius", ["r", "h"]), None);
         assert_eq!(closest("hieght", ["r", "height"]), Some("height"));
+        // Five characters allow one edit: a swap is one.
+        assert_eq!(closest("Blot1", ["Bolt1", "Bolt2", "Nut1"]), Some("Bolt1"));
+        assert_eq!(closest("Tabel", ["Table", "Cell"]), Some("Table"));
     }
 
     #[test]
@@ -130,6 +147,9 @@ mod tests {
             ("Spacr1", "Spacer1"),
             ("abc", ""),
             ("ab", "ba"),
+            ("Blot1", "Bolt1"),
+            ("abcdef", "badcfe"),
+            ("ca", "abc"),
         ] {
             let d = distance(a, b);
             for limit in 0..6 {
