@@ -369,7 +369,9 @@ impl Walk<'_, '_> {
                 span,
                 first: placed,
             }),
-            (_, None) if t.poisoned => {}
+            // The task's pick did not resolve: the part is taken as placed,
+            // so that the tasks building on it do not each report it missing.
+            (_, None) if t.poisoned => self.state[part] = State::Placed { placed: span },
             (_, None) => not_held(
                 name,
                 "placed",
