@@ -392,14 +392,13 @@ pub enum SemaError {
     },
 
     #[error("`home` gives no value for the joint `{joint}`")]
-    #[diagnostic(
-        code(asmc::E0144),
-        help("`home` lists every joint once, e.g. `home theta1 0, a2 300, d3 0`")
-    )]
+    #[diagnostic(code(asmc::E0144))]
     HomeIncomplete {
         joint: String,
         #[label("missing `{joint}`")]
         span: Span,
+        #[help]
+        help: String,
     },
 
     #[error("the {what} of joint `{joint}`, {value}, is outside its range {range}")]

@@ -4,10 +4,11 @@ use super::error::SemaError;
 use super::model::{Gripper, GripperShape, Joint, JointKind, Pose, Robot, RobotKind, Table};
 use super::robot::{Built, joint_kind};
 use super::solids::Solids;
-use super::units::{Kind, Units};
+use super::units::{Dimension, Kind, Units};
+use crate::base;
 use crate::suggest;
 use crate::syntax::Span;
-use crate::syntax::ast::{self, GripperProp, LimitKind, MemberKind};
+use crate::syntax::ast::{self, BaseUnit, GripperProp, LimitKind, MemberKind};
 use crate::syntax::printer;
 use std::collections::HashMap;
 
@@ -237,18 +238,57 @@ fn check_home(
     let misspelt = values
         .iter()
         .any(|v| !robot.joints.iter().any(|j| j.name == v.joint.name));
-    for (joint, value) in robot.joints.iter().zip(&home) {
-        if value.is_none() && !misspelt {
-            errors.push(SemaError::HomeIncomplete {
-                joint: joint.name.clone(),
-                span,
-            });
+    if !misspelt && home.iter().any(Option::is_none) {
+        let example = home_example(robot, values, units);
+        for (joint, value) in robot.joints.iter().zip(&home) {
+            if value.is_none() {
+                errors.push(SemaError::HomeIncomplete {
+                    joint: joint.name.clone(),
+                    span,
+                    help: format!("`home` lists every joint once, e.g. `{example}`"),
+                });
+            }
         }
     }
     home.into_iter()
         .zip(default_home(&robot.joints))
         .map(|(v, d)| v.map_or(d, |(v, _)| v))
         .collect()
+}
+
+/// `home theta1 0, a2 300, d3 0 mm`: every joint of the robot in its order,
+/// at its value as written or, for the joints left out, at the default home
+/// (zero, or the end of the range nearest to it).
+fn home_example(robot: &Robot, values: &[ast::JointValue], units: &Units) -> String {
+    let defaults = default_home(&robot.joints);
+    // The unit is left out where the file's `units` line gives it.
+    let unit = |dimension, base, name| {
+        if units.default_for(dimension) == Some(base) {
+            ""
+        } else {
+            name
+        }
+    };
+    let deg = unit(Dimension::Angle, BaseUnit::Degree, " deg");
+    let mm = unit(Dimension::Length, BaseUnit::Millimetre, " mm");
+    let listed: Vec<String> = robot
+        .joints
+        .iter()
+        .zip(defaults)
+        .map(|(joint, default)| {
+            let value = match values.iter().find(|v| v.joint.name == joint.name) {
+                Some(v) => printer::quantity(&v.value),
+                None => match joint.kind {
+                    JointKind::Revolute => {
+                        format!("{}{deg}", base::rounded(default.to_degrees(), 3))
+                    }
+                    JointKind::Prismatic => format!("{}{mm}", base::mm(default, 3)),
+                },
+            };
+            format!("{} {value}", joint.name)
+        })
+        .collect();
+    format!("home {}", listed.join(", "))
 }
 
 fn names(joints: &[Joint]) -> String {
