@@ -1,6 +1,7 @@
 //! Semantic diagnostics: names, units, values, the workcell and the task rules
 //! (`asmc::E01xx`; warnings `asmc::W01xx`).
 
+use super::units::Dimension;
 use crate::syntax::Span;
 use miette::Diagnostic;
 use thiserror::Error;
@@ -180,6 +181,10 @@ pub enum SemaError {
     #[diagnostic(code(asmc::E0111))]
     MissingUnit {
         what: String,
+        /// What the number measures: one report per dimension is kept.
+        dimension: Dimension,
+        /// The number with a unit, for the help: "`40 mm`".
+        example: String,
         #[label("which unit?")]
         span: Span,
         #[help]

@@ -166,6 +166,7 @@ pub fn analyse_in(file: &File, dir: Option<&std::path::Path>) -> Analysis {
         _ => None,
     };
     errors.sort_by_key(first_offset);
+    units.one_missing_unit_per_dimension(&mut errors);
     Analysis {
         model,
         diagnostics: errors,

@@ -1,6 +1,7 @@
 //! Units: every quantity converted to SI (m, rad, s) against what it must be.
 
 use super::error::SemaError;
+use crate::syntax::Span;
 use crate::syntax::ast::{BaseUnit, Quantity, Range, Unit, UnitsDecl};
 use crate::syntax::printer;
 
@@ -21,7 +22,12 @@ impl Dimension {
         }
     }
 
-    fn noun(self) -> &'static str {
+    /// 0, 1, 2 for a length, an angle, a time.
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    pub(crate) fn noun(self) -> &'static str {
         match self {
             Dimension::Length => "length",
             Dimension::Angle => "angle",
@@ -171,14 +177,7 @@ impl Units {
                     per_second: kind.per_second,
                 },
                 None => {
-                    errors.push(SemaError::MissingUnit {
-                        what: kind.phrase(),
-                        span: q.span,
-                        help: format!(
-                            "write the unit, e.g. {}, or declare the file's units on its first line: `units mm deg`",
-                            kind.example()
-                        ),
-                    });
+                    errors.push(self.missing_unit(kind, kind.example(), q.span));
                     return f64::NAN;
                 }
             },
@@ -215,6 +214,88 @@ impl Units {
         }
         let lo = self.si_with(&r.lo, r.lo.unit.or(r.hi.unit), kind, errors);
         (lo, hi)
+    }
+
+    /// E0111 for a bare number `example` (with its unit: "`40 mm`") of a
+    /// `kind` the file has no default unit for.
+    pub(crate) fn missing_unit(&self, kind: Kind, example: String, span: Span) -> SemaError {
+        let help = format!(
+            "write the unit, e.g. {example}, or {}",
+            self.units_line_fix(kind.dimension == Dimension::Time)
+        );
+        SemaError::MissingUnit {
+            what: kind.phrase(),
+            dimension: kind.dimension,
+            example,
+            span,
+            help,
+        }
+    }
+
+    /// One E0111 per dimension, at the first number of it without a unit (in
+    /// source order), instead of one per number: a file without a `units`
+    /// line has dozens. The help of the one kept counts the others and gives
+    /// the `units` line that reads them all.
+    pub fn one_missing_unit_per_dimension(&self, errors: &mut Vec<SemaError>) {
+        let dimension_of = |e: &SemaError| match e {
+            SemaError::MissingUnit { dimension, .. } => Some(*dimension),
+            _ => None,
+        };
+        let mut count = [0usize; 3];
+        for d in errors.iter().filter_map(dimension_of) {
+            count[d.index()] += 1;
+        }
+        if count == [0; 3] {
+            return;
+        }
+        let mut seen = [false; 3];
+        errors.retain(|e| {
+            dimension_of(e).is_none_or(|d| !std::mem::replace(&mut seen[d.index()], true))
+        });
+        let fix = self.units_line_fix(count[Dimension::Time.index()] > 0);
+        for e in errors.iter_mut() {
+            if let SemaError::MissingUnit {
+                dimension,
+                example,
+                help,
+                ..
+            } = e
+            {
+                *help = match count[dimension.index()] - 1 {
+                    0 => format!("write the unit, e.g. {example}, or {fix}"),
+                    1 => format!(
+                        "1 other number of the file has no unit of {} either; {fix}",
+                        dimension.noun()
+                    ),
+                    others => format!(
+                        "{others} other numbers of the file have no unit of {} either; {fix}",
+                        dimension.noun()
+                    ),
+                };
+            }
+        }
+    }
+
+    /// "declare the file's units on its first line: `units mm deg`", or how
+    /// to complete the line it has, keeping its units and adding `mm`, `deg`
+    /// (and `s`, when a time is wanted) for the dimensions it lacks.
+    fn units_line_fix(&self, time: bool) -> String {
+        let mut line = String::from("units");
+        for (unit, default) in [
+            (self.length, Some(BaseUnit::Millimetre)),
+            (self.angle, Some(BaseUnit::Degree)),
+            (self.time, time.then_some(BaseUnit::Second)),
+        ] {
+            if let Some(u) = unit.or(default) {
+                line.push(' ');
+                line.push_str(u.symbol());
+            }
+        }
+        if self.length.or(self.angle).or(self.time).is_some() {
+            format!("complete the file's `units` line: `{line}`")
+        } else {
+            format!("declare the file's units on its first line: `{line}`")
+        }
     }
 
     /// A non-empty range in SI, or a diagnostic.

@@ -191,15 +191,11 @@ impl<'u> Canon<'u> {
         errors: &mut Vec<SemaError>,
     ) -> Option<f64> {
         let Some(default) = self.units.default_for(kind.dimension) else {
-            errors.push(SemaError::MissingUnit {
-                what: kind.phrase(),
+            errors.push(self.units.missing_unit(
+                kind,
+                format!("`{} {}`", number(value), self.unit_of(kind)),
                 span,
-                help: format!(
-                    "write the unit, e.g. `{} {}`, or declare the file's units on its first line: `units mm deg`",
-                    number(value),
-                    self.unit_of(kind)
-                ),
-            });
+            ));
             return None;
         };
         Some(convert(value, default, self.base(kind.dimension)))
