@@ -276,6 +276,7 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         let below_among =
             |parts: &mut dyn Iterator<Item = usize>| below(model, &scene, &bounds, parts);
         let below = below_among(&mut candidates[i].iter().copied());
+        let before_overlaps = errors.len();
         for b in below.iter().filter(|b| b.in_z) {
             let volume = query::overlap_volume(placing.part, b.stack);
             if volume > query::VOLUME_TOLERANCE {
@@ -293,12 +294,25 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
             .map(|b| (b.support, query::contact_area(placing.part, b.stack)))
             .filter(|(_, area)| *area > region::AREA_TOLERANCE)
             .collect();
+        // A part sunk into another does not rest on its top: that it floats,
+        // or misses a support it names, would only repeat the overlap.
+        let overlaps = errors.len() > before_overlaps;
         if touching.is_empty() {
-            // Measured against everything under it, not only what meets it.
-            errors.push(floating(&placing, &below_among(&mut (0..i))));
+            if !overlaps {
+                // Measured against everything under it, not only what meets it.
+                errors.push(floating(&placing, &below_among(&mut (0..i))));
+            }
             continue;
         }
-        claims(model, &scene, &placing, claimed, &touching, &mut errors);
+        claims(
+            model,
+            &scene,
+            &placing,
+            claimed,
+            &touching,
+            overlaps,
+            &mut errors,
+        );
     }
     errors.extend(stock::check(model, &scene));
     (Some(scene), errors)
@@ -381,13 +395,15 @@ fn floating(placing: &Placing<'_>, below: &[Below<'_>]) -> GeomError {
 }
 
 /// The supports the `place` claims against those the part touches (with the
-/// area of contact): a claimed one not touched, a touched one not claimed.
+/// area of contact): a claimed one not touched (unless the part `overlaps`
+/// something, which says why), a touched one not claimed.
 fn claims(
     model: &Model,
     scene: &Scene,
     placing: &Placing<'_>,
     claimed: &[Support],
     touching: &[(Support, f64)],
+    overlaps: bool,
     errors: &mut Vec<GeomError>,
 ) {
     let (part, name, span) = (placing.part, placing.name, placing.span);
@@ -400,7 +416,7 @@ fn claims(
         Support::Part(p) => &scene.parts[p.0],
     };
     for s in claimed {
-        if touching.iter().any(|(t, _)| t == s) {
+        if overlaps || touching.iter().any(|(t, _)| t == s) {
             continue;
         }
         let other = support_stack(*s);
