@@ -458,8 +458,11 @@ fn deep_nesting_long_chains_and_floods_of_errors_are_bounded() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // 10 003 errors on that line (2 a hole, 3 for the box): the first 100 drawn, the rest counted.
-    let flood = board.replacen("units mm\n", "", 1);
+    // 10 003 errors on that line (2 a hole, 3 for the box: every size zero; bare
+    // numbers without units would be one error): the first 100 drawn, the rest counted.
+    let flood = board
+        .replace("cylinder(r: 0.2, h: 1)", "cylinder(r: 0, h: 0)")
+        .replace("box(5002, 2, 1)", "box(0, 0, 0)");
     let out = asmc(&["check", "-"], Some(&flood));
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
