@@ -1,6 +1,7 @@
 //! Semantic diagnostics: names, units, values, the workcell and the task rules
 //! (`asmc::E01xx`; warnings `asmc::W01xx`).
 
+use super::units::Dimension;
 use crate::syntax::Span;
 use miette::Diagnostic;
 use thiserror::Error;
@@ -206,6 +207,10 @@ pub enum SemaError {
     #[diagnostic(code(asmc::E0111))]
     MissingUnit {
         what: String,
+        /// What the number measures: one report per dimension is kept.
+        dimension: Dimension,
+        /// The number with a unit, for the help: "`40 mm`".
+        example: String,
         #[label("which unit?")]
         span: Span,
         #[help]
@@ -418,14 +423,13 @@ pub enum SemaError {
     },
 
     #[error("`home` gives no value for the joint `{joint}`")]
-    #[diagnostic(
-        code(asmc::E0144),
-        help("`home` lists every joint once, e.g. `home theta1 0, a2 300, d3 0`")
-    )]
+    #[diagnostic(code(asmc::E0144))]
     HomeIncomplete {
         joint: String,
         #[label("missing `{joint}`")]
         span: Span,
+        #[help]
+        help: String,
     },
 
     #[error("the {what} of joint `{joint}`, {value}, is outside its range {range}")]
