@@ -47,7 +47,9 @@ pub(super) fn elaborate(file: &File, units: &Units, errors: &mut Vec<SemaError>)
     });
     walk::csgs(&mut core, &mut |csg| patterns::expand(csg, errors));
     let mut frames = frames::Frames::new(&core, &evaluator.canon);
-    walk::poses(&mut core, &mut |pose, use_| frames.apply(pose, use_, errors));
+    walk::poses(&mut core, &mut |pose, use_| {
+        frames.apply(pose, use_, errors)
+    });
     walk::directions(&mut core, &mut |direction| frames.turn(direction, errors));
     core
 }
