@@ -29,8 +29,7 @@ pub fn distance(units: &Units, q: &Quantity, what: &str, errors: &mut Vec<SemaEr
 }
 
 /// `speed s%` as a fraction of the robot's limits, in (0, 1].
-pub fn speed(units: &Units, q: &Quantity, errors: &mut Vec<SemaError>) -> f64 {
-    let _ = units;
+pub fn speed(q: &Quantity, errors: &mut Vec<SemaError>) -> f64 {
     if q.value.is_nan() {
         return 1.0;
     }

@@ -172,10 +172,7 @@ impl Walk<'_, '_> {
             if errors.len() > op_errors || t.poisoned {
                 self.troubled[part] = true;
             }
-            let speed = op
-                .kind
-                .speed()
-                .map_or(1.0, |s| params::speed(self.cx.units, s, errors));
+            let speed = op.kind.speed().map_or(1.0, |s| params::speed(s, errors));
             ops.push(Op {
                 kind,
                 speed,
