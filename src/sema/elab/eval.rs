@@ -10,11 +10,12 @@
 
 use super::super::error::SemaError;
 use super::super::units::{Dimension, Kind, Units};
+use super::chain::Chain;
 use crate::base::number;
 use crate::suggest;
 use crate::syntax::Span;
 use crate::syntax::ast::{ArithOp, BaseUnit, ConstDecl, Expr, ExprKind, Ident, Quantity, Unit};
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::f64::consts::PI;
 
 /// Powers of length, angle and time.
@@ -225,10 +226,6 @@ fn convert(value: f64, from: BaseUnit, to: BaseUnit) -> f64 {
     }
 }
 
-/// The longest chain of constants, each defined through the next: every
-/// link is a level of recursion (of under 2 KB; the phases have 512 MB).
-pub(super) const MAX_CHAIN: usize = 32_768;
-
 /// The functions of the language: name, arguments (`None`: one or more).
 const FUNCTIONS: [(&str, Option<usize>); 11] = [
     ("sqrt", Some(1)),
@@ -265,9 +262,8 @@ pub(super) struct Evaluator<'f, 'u> {
     decls: HashMap<&'f str, &'f ConstDecl>,
     /// Evaluated constants: `None` for one that failed (reported once).
     values: HashMap<&'f str, Option<Value>>,
-    /// The constants being evaluated, innermost last, and as a set.
-    stack: Vec<&'f str>,
-    active: HashSet<&'f str>,
+    /// The constants being evaluated.
+    chain: Chain,
 }
 
 impl<'f, 'u> Evaluator<'f, 'u> {
@@ -303,13 +299,22 @@ impl<'f, 'u> Evaluator<'f, 'u> {
             canon: Canon::new(units),
             decls: map,
             values: HashMap::new(),
-            stack: Vec::new(),
-            active: HashSet::new(),
+            chain: Chain::new("constant"),
         }
     }
 
     /// The value of a constant's declaration (each evaluated once).
     pub fn declared(&mut self, decl: &'f ConstDecl, errors: &mut Vec<SemaError>) -> Option<Value> {
+        self.resolve(decl, decl.name.span, errors)
+    }
+
+    /// The value of a constant, used at `used_at` (where a cycle is shown).
+    fn resolve(
+        &mut self,
+        decl: &'f ConstDecl,
+        used_at: Span,
+        errors: &mut Vec<SemaError>,
+    ) -> Option<Value> {
         let name = decl.name.name.as_str();
         if !self.decls.get(name).is_some_and(|d| std::ptr::eq(*d, decl)) {
             return None;
@@ -317,11 +322,12 @@ impl<'f, 'u> Evaluator<'f, 'u> {
         if let Some(done) = self.values.get(name) {
             return *done;
         }
-        self.stack.push(name);
-        self.active.insert(name);
+        if let Err(failed) = self.chain.enter(name, used_at, errors) {
+            self.fail(failed);
+            return None;
+        }
         let value = self.quantity(&decl.value, errors);
-        self.stack.pop();
-        self.active.remove(name);
+        self.chain.leave();
         self.values.insert(name, value);
         value
     }
@@ -373,36 +379,16 @@ impl<'f, 'u> Evaluator<'f, 'u> {
             });
             return None;
         };
-        if self.stack.len() >= MAX_CHAIN {
-            errors.push(SemaError::ChainTooLong {
-                kind: "constant",
-                name: key.to_string(),
-                limit: MAX_CHAIN,
-                span: name.span,
-            });
-            return None;
-        }
-        // The stack is searched only for a name on it (a cycle), so that a
-        // long chain of constants is not quadratic.
-        if let Some(at) = self
-            .active
-            .contains(key)
-            .then(|| self.stack.iter().position(|s| *s == key))
-            .flatten()
-        {
-            errors.push(SemaError::cycle(
-                "constant",
-                key,
-                &self.stack[at..],
-                name.span,
-            ));
-            // Every constant of the cycle fails, reported once.
-            for s in &self.stack[at..] {
-                self.values.insert(s, None);
+        self.resolve(decl, name.span, errors)
+    }
+
+    /// Constants that fail together (a cycle's), each reported once.
+    fn fail(&mut self, failed: Vec<String>) {
+        for s in failed {
+            if let Some((&key, _)) = self.decls.get_key_value(s.as_str()) {
+                self.values.insert(key, None);
             }
-            return None;
         }
-        self.declared(decl, errors)
     }
 
     fn eval(&mut self, e: &Expr, errors: &mut Vec<SemaError>) -> Option<Value> {

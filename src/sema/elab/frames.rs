@@ -9,6 +9,7 @@
 //! `move`'s target, which keeps the held part's turn wherever it is written).
 //! Frames may be written in frames, in any order, but not in a cycle.
 
+use super::chain::Chain;
 use super::eval::Canon;
 use super::walk::Use;
 use crate::sema::error::SemaError;
@@ -40,10 +41,8 @@ pub(super) struct Frames<'c> {
     sources: HashMap<String, Source>,
     /// Frames taken to the world: `None` for one that failed (reported once).
     world: HashMap<String, Option<World>>,
-    /// The frames being taken to the world, innermost last, and as a set
-    /// (the stack is searched only for a cycle).
-    stack: Vec<String>,
-    active: std::collections::HashSet<String>,
+    /// The frames being taken to the world.
+    chain: Chain,
     /// The names a pose may be written in, for "did you mean".
     names: Vec<String>,
 }
@@ -85,8 +84,7 @@ impl<'c> Frames<'c> {
             canon,
             sources,
             world: HashMap::new(),
-            stack: Vec::new(),
-            active: Default::default(),
+            chain: Chain::new("frame"),
             names,
         }
     }
@@ -122,41 +120,15 @@ impl<'c> Frames<'c> {
         if let Some(done) = self.world.get(key) {
             return *done;
         }
-        if self.stack.len() >= super::eval::MAX_CHAIN {
-            errors.push(SemaError::ChainTooLong {
-                kind: "frame",
-                name: key.to_string(),
-                limit: super::eval::MAX_CHAIN,
-                span: name.span,
-            });
-            return None;
-        }
-        if let Some(at) = self
-            .active
-            .contains(key)
-            .then(|| self.stack.iter().position(|s| s == key))
-            .flatten()
-        {
-            let path: Vec<&str> = self.stack[at..].iter().map(String::as_str).collect();
-            errors.push(SemaError::cycle("frame", key, &path, name.span));
-            let failed = self.stack.split_off(at);
-            for s in &failed {
-                self.world.insert(s.clone(), None);
+        if let Err(failed) = self.chain.enter(key, name.span, errors) {
+            // Every frame of a cycle fails, reported once.
+            for s in failed {
+                self.world.insert(s, None);
             }
-            self.stack.extend(failed);
             return None;
         }
-        self.stack.push(key.to_string());
-        self.active.insert(key.to_string());
         let world = self.world_of(&pose, Use::Other, errors);
-        self.stack.pop();
-        self.active.remove(key);
-        // A cycle through this frame has recorded it failed meanwhile.
-        let world = if self.world.get(key) == Some(&None) {
-            None
-        } else {
-            world
-        };
+        self.chain.leave();
         self.world.insert(key.to_string(), world);
         world
     }

@@ -11,6 +11,7 @@
 //! in the world's frame. A value that cannot be computed is reported once,
 //! where it is written, and reads as NaN, which no later check reports again.
 
+mod chain;
 mod eval;
 mod frames;
 mod patterns;
