@@ -184,23 +184,12 @@ const MAX_TOTAL_BYTES: usize = 1 << 31;
 /// only a regular file is opened (a FIFO or a device would block or never
 /// end), and its size is bounded before and while it is read.
 fn read(path: &Path, base: usize) -> Result<String, String> {
-    use std::io::Read;
-    let metadata = std::fs::metadata(path).map_err(|e| crate::io::reason(&e))?;
-    if !metadata.is_file() {
-        return Err("it is not a regular file".into());
-    }
-    let too_large = |bytes: u64| format!("it is {bytes} bytes, over the limit of 64 MiB");
-    if metadata.len() > MAX_FILE_BYTES {
-        return Err(too_large(metadata.len()));
-    }
-    let file = std::fs::File::open(path).map_err(|e| crate::io::reason(&e))?;
-    let mut bytes = Vec::with_capacity(metadata.len() as usize);
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| crate::io::reason(&e))?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(bytes.len() as u64));
-    }
+    use crate::io::Unread;
+    let bytes = crate::io::read_bounded(path, MAX_FILE_BYTES).map_err(|e| match e {
+        Unread::Io(e) => crate::io::reason(&e),
+        Unread::NotRegular => "it is not a regular file".into(),
+        Unread::TooLarge(bytes) => format!("it is {bytes} bytes, over the limit of 64 MiB"),
+    })?;
     if base + bytes.len() > MAX_TOTAL_BYTES {
         return Err("the program's files together are over 2 GiB".into());
     }

@@ -91,6 +91,41 @@ pub fn read_source(path: &str) -> Result<SourceFile, (SourceFile, InputError)> {
     }
 }
 
+/// Why [`read_bounded`] read nothing.
+#[derive(Debug)]
+pub(crate) enum Unread {
+    Io(std::io::Error),
+    /// A FIFO, a device or a directory.
+    NotRegular,
+    /// Over the limit: its size in bytes (as far as it was read).
+    TooLarge(u64),
+}
+
+/// The bytes of a regular file of at most `limit` bytes. A FIFO or a device
+/// (`/dev/stdin`, `/dev/zero`) would block or never end: only a regular file
+/// is opened; and the size is bounded before the read and during it (a file
+/// may grow meanwhile).
+pub(crate) fn read_bounded(path: &Path, limit: u64) -> Result<Vec<u8>, Unread> {
+    use std::io::Read;
+    // Before opening: opening a FIFO blocks until it has a writer.
+    if !std::fs::metadata(path).map_err(Unread::Io)?.is_file() {
+        return Err(Unread::NotRegular);
+    }
+    let file = std::fs::File::open(path).map_err(Unread::Io)?;
+    let size = file.metadata().map_err(Unread::Io)?.len();
+    if size > limit {
+        return Err(Unread::TooLarge(size));
+    }
+    let mut bytes = Vec::with_capacity(size as usize);
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(Unread::Io)?;
+    if bytes.len() as u64 > limit {
+        return Err(Unread::TooLarge(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
 pub(crate) fn reason(e: &std::io::Error) -> String {
     match e.kind() {
         std::io::ErrorKind::NotFound => "no such file".to_string(),

@@ -13,7 +13,6 @@ use super::Frame;
 use crate::suggest::closest;
 use nalgebra::{Rotation3, Translation3, Unit, Vector3};
 use std::collections::{HashMap, HashSet};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// The largest URDF file read, in bytes: a robot description with meshes in
@@ -292,28 +291,13 @@ fn read_text(path: &Path) -> Result<String> {
         path: path.to_path_buf(),
         message: e.to_string(),
     };
-    // A FIFO or a device (`/dev/stdin`, `/dev/zero`) would block or never
-    // end: only a regular file is opened.
-    if !std::fs::metadata(path).map_err(read_error)?.is_file() {
-        return Err(read_error(std::io::Error::other(
-            "it is not a regular file",
-        )));
-    }
-    let file = std::fs::File::open(path).map_err(read_error)?;
-    let bytes = file.metadata().map_err(read_error)?.len();
-    if bytes > MAX_FILE_BYTES {
-        return Err(UrdfError::TooLarge { bytes });
-    }
-    // The size may grow after the check (or be 0 for a device): bound the read too.
-    let mut buf = Vec::with_capacity(bytes as usize);
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut buf)
-        .map_err(read_error)?;
-    if buf.len() as u64 > MAX_FILE_BYTES {
-        return Err(UrdfError::TooLarge {
-            bytes: buf.len() as u64,
-        });
-    }
+    let buf = crate::io::read_bounded(path, MAX_FILE_BYTES).map_err(|e| match e {
+        crate::io::Unread::Io(e) => read_error(e),
+        crate::io::Unread::NotRegular => {
+            read_error(std::io::Error::other("it is not a regular file"))
+        }
+        crate::io::Unread::TooLarge(bytes) => UrdfError::TooLarge { bytes },
+    })?;
     String::from_utf8(buf).map_err(|e| UrdfError::NotUtf8 {
         offset: e.utf8_error().valid_up_to(),
     })
