@@ -272,11 +272,13 @@ fn compile_writes_atomically_and_nothing_on_error() {
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(&out).expect("written")).expect("JSON");
     assert_eq!(
-        json["joint_names"],
+        json["joint_trajectory"]["joint_names"],
         serde_json::json!(["theta1", "a2", "d3", "roll"])
     );
+    assert_eq!(json["format"], "asmc/ros/1");
+    assert_eq!(json["gripper_commands"][0]["part"], "P1");
     assert_eq!(
-        json["points"][0]["time_from_start"],
+        json["joint_trajectory"]["points"][0]["time_from_start"],
         serde_json::json!({"sec": 0, "nanosec": 0})
     );
     let stderr = String::from_utf8_lossy(&run.stderr);

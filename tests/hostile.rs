@@ -696,7 +696,7 @@ fn a_long_trajectory_is_written_within_the_bounds() {
     let run = hostile("streamed", &source, &args);
     run.assert_clean();
     assert!(
-        run.stderr.contains("(306145 samples at 10000 Hz)"),
+        run.stderr.contains("(303868 samples at 10000 Hz)"),
         "{}",
         run.excerpt()
     );

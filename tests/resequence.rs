@@ -151,7 +151,7 @@ fn the_fastest_pendulum_program_is_sequence_801() {
         .min_by_key(|(k, p)| (reseq::rank(p.picos), *k))
         .expect("programs");
     assert_eq!(best + 1, 801);
-    assert_eq!(format!("{:.3}", program.cycle), "75.023");
+    assert_eq!(format!("{:.3}", program.cycle), "74.337");
     assert!(program.text.starts_with(
         "// SeqNo : 801 Table => Splate1 => Shaft => Lever => Spacer1 => Spacer2 => Spacer3 => Spacer4 => Spiece => Splate2\n"
     ));
@@ -222,7 +222,7 @@ fn the_exact_best_equals_the_best_of_every_program_timed_one_by_one() {
             assert_eq!(found, expected, "{name}, the {k} fastest");
         }
     }
-    // The fastest pendulum program is sequence 801 (75.023 s).
+    // The fastest pendulum program is sequence 801 (74.337 s).
     let (ast, model, scene, plan) = taught("pendulum");
     let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene);
     let fastest = reseq::fastest(&reprogrammer, 1).expect("fits");
@@ -230,5 +230,5 @@ fn the_exact_best_equals_the_best_of_every_program_timed_one_by_one() {
         asmc::plan::enumerate::rank(&plan.poset, &fastest[0].1),
         Ok(Some(BigUint::from(800u32)))
     );
-    assert_eq!(reseq::rank(fastest[0].0), 75_023_290);
+    assert_eq!(reseq::rank(fastest[0].0), 74_336_544);
 }

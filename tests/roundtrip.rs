@@ -563,13 +563,15 @@ fn operation() -> BoxedStrategy<Operation> {
             prop::collection::vec(point3(), 0..3),
             pose(),
             any::<bool>(),
+            q(),
             q()
         )
-            .prop_map(|(part, via, to, linear, speed)| OpKind::Move {
+            .prop_map(|(part, via, to, linear, blend, speed)| OpKind::Move {
                 part,
                 via,
                 to,
                 linear,
+                blend,
                 speed
             }),
         (name(), quantity(), axis(), q()).prop_map(|(part, angle, axis, speed)| OpKind::Rotate {
@@ -671,14 +673,16 @@ fn item() -> BoxedStrategy<Item> {
         (
             name(),
             name(),
+            prop::option::of(quantity()),
             prop::collection::vec(task(), 0..4),
             inner_comments(),
             comments()
         )
-            .prop_map(|(name, cell, tasks, inner_comments, comments)| {
+            .prop_map(|(name, cell, blend, tasks, inner_comments, comments)| {
                 Item::Program(Program {
                     name,
                     cell,
+                    blend,
                     tasks,
                     inner_comments,
                     span: S,

@@ -164,9 +164,12 @@ fn sample4_csv_is_pinned() {
 
 #[test]
 fn ros_json_has_strictly_increasing_times_in_si() {
-    let (_, trajectory) = compiled("pendulum");
-    let ros = asmc::emit::trajectory::ros(&trajectory, 50.0).expect("validated");
+    let (model, trajectory) = compiled("pendulum");
+    let names: Vec<String> = model.parts.iter().map(|p| p.name.clone()).collect();
+    let ros = asmc::emit::trajectory::ros(&trajectory, 50.0, &names).expect("validated");
+    let ros = ros.joint_trajectory;
     assert_eq!(ros.joint_names, ["theta1", "a2", "d3", "roll"]);
+    assert_eq!(ros.header.frame_id, "base_link");
     let times: Vec<(i32, u32)> = ros
         .points
         .iter()
@@ -174,6 +177,45 @@ fn ros_json_has_strictly_increasing_times_in_si() {
         .collect();
     assert!(times.windows(2).all(|w| w[1] > w[0]));
     assert!(times.iter().all(|(_, ns)| *ns < 1_000_000_000));
+}
+
+/// The ROS program of sample4: the trajectory's header names the robot's
+/// base, and the gripper's goals close on each part (to its width) at the
+/// start of its grasp dwell and open (to the full 130 mm) at the start of
+/// its release, in the taught order; the streamed bytes equal the document.
+#[test]
+fn the_ros_program_carries_the_gripper_goals() {
+    use asmc::emit::trajectory::{self, ROS_FORMAT};
+    let (model, t) = compiled("sample4");
+    let names: Vec<String> = model.parts.iter().map(|p| p.name.clone()).collect();
+    let ros = trajectory::ros(&t, 100.0, &names).expect("validated");
+    assert_eq!(ros.format, ROS_FORMAT);
+    let goals = &ros.gripper_commands;
+    assert_eq!(goals.len(), 8);
+    let widths = [0.04, 0.04, 0.04, 0.03];
+    for (k, pair) in goals.chunks(2).enumerate() {
+        assert_eq!((pair[0].event, pair[1].event), ("close", "open"));
+        assert_eq!(pair[0].part, names[k]);
+        assert_eq!(pair[1].part, names[k]);
+        assert!((pair[0].command.position - widths[k]).abs() < 1e-9);
+        assert!((pair[1].command.position - 0.13).abs() < 1e-12);
+    }
+    // Each goal at the start of its dwell: the grasp of P1 starts after its
+    // approach and descent.
+    let mut start = 0.0;
+    let mut dwells = Vec::new();
+    for s in &t.segments {
+        if t.step_of(s).gripper.is_some() {
+            dwells.push(trajectory::duration(start));
+        }
+        start += s.duration;
+    }
+    let sent: Vec<_> = goals.iter().map(|g| &g.time_from_start).collect();
+    assert_eq!(sent, dwells.iter().collect::<Vec<_>>());
+    let mut bytes = Vec::new();
+    trajectory::write_ros(&mut bytes, &mut t.samples(100.0), &names).expect("written");
+    let whole = serde_json::to_string(&ros).expect("JSON") + "\n";
+    assert_eq!(String::from_utf8(bytes).expect("UTF-8"), whole);
 }
 
 /// The pendulum's robot, checked once.
@@ -295,5 +337,5 @@ fn every_sample_of_every_example_passes_the_validator() {
             }
         }
     }
-    assert_eq!(compiled("sample4").1.sample_count(100.0), 3063);
+    assert_eq!(compiled("sample4").1.sample_count(100.0), 3040);
 }

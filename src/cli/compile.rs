@@ -8,7 +8,13 @@ use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-pub(super) fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives: bool) -> ExitCode {
+pub(super) fn compile(
+    path: &str,
+    output: Option<&Path>,
+    rate: f64,
+    derivatives: bool,
+    format: Format,
+) -> ExitCode {
     if !(rate.is_finite() && rate > 0.0 && rate <= 100_000.0) {
         say!(
             "error: `--rate {rate}` must be a positive number of samples per second, at most 100000"
@@ -23,7 +29,13 @@ pub(super) fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives:
             return ExitCode::from(2);
         }
     };
-    let (file, (model, compiled)) = match load(path, Format::Human, |f| {
+    if format == Format::Json && output.is_none() {
+        say!(
+            "error: `--format json` prints the cycle report on standard output: give the trajectory a file with `-o`"
+        );
+        return ExitCode::from(2);
+    }
+    let (file, (model, compiled)) = match load(path, format, |f| {
         crate::compiled(f).map(|(m, c, w)| ((m, c), w))
     }) {
         Ok(loaded) => loaded,
@@ -33,63 +45,187 @@ pub(super) fn compile(path: &str, output: Option<&Path>, rate: f64, derivatives:
     // The samples are bounded before any is computed, then streamed.
     let count = match trajectory.samples_within_limit(rate, model.program.head) {
         Ok(count) => count,
-        Err(e) => return report(&file, &diagnostics::boxed(vec![*e]), Format::Human),
+        Err(e) => return report(&file, &diagnostics::boxed(vec![*e]), format),
     };
-    if let Err(code) = write_samples(&file, trajectory, output, rate, json, derivatives) {
+    let parts: Vec<String> = model.parts.iter().map(|p| p.name.clone()).collect();
+    let written = Output {
+        rate,
+        json,
+        derivatives,
+        parts: &parts,
+    };
+    if let Err(code) = write_samples(&file, trajectory, output, &written) {
         return code;
     }
-    for line in report_lines(&model, &compiled) {
-        say!("{line}");
+    let cycle = CycleReport::new(&model, &compiled, count, rate);
+    match format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&cycle).expect("a report is JSON")
+        ),
+        Format::Human => {
+            for line in cycle.lines() {
+                say!("{line}");
+            }
+        }
     }
-    say!(
-        "{:>12}  {:8.3} s  ({count} samples at {rate} Hz)",
-        "cycle",
-        trajectory.duration(),
-    );
     ExitCode::SUCCESS
 }
 
-/// The compile report: each task's time and the nearest the robot came to
-/// anything in it (and between what), then each path planned around an
-/// obstacle.
-fn report_lines(
-    model: &crate::sema::Model,
-    compiled: &crate::traj::lower::Compiled,
-) -> Vec<String> {
-    let trajectory = &compiled.trajectory;
-    let label = |task: Option<usize>| {
-        task.and_then(|t| model.program.tasks.get(t))
-            .map_or("home".to_string(), |t| t.label.clone())
-    };
-    let mut lines: Vec<String> = trajectory
-        .task_times()
-        .into_iter()
-        .map(|(task, seconds)| {
-            let nearest = compiled.nearest.iter().find(|n| label(n.task) == task);
-            match nearest {
-                Some(n) => format!(
-                    "{task:>12}  {seconds:8.3} s  clear by {} mm ({} to {})",
-                    crate::base::mm(n.distance, 1),
-                    n.what,
-                    n.other
-                ),
-                None => format!("{task:>12}  {seconds:8.3} s"),
+/// The cycle-time report of a compiled program: each task's time and what
+/// it is spent on, the nearest the robot came to anything in it, each path
+/// planned around an obstacle, the cycle.
+#[derive(Debug, serde::Serialize)]
+pub(crate) struct CycleReport {
+    pub program: String,
+    /// Seconds.
+    pub cycle: f64,
+    pub samples: u64,
+    pub rate: f64,
+    /// The cycle's seconds of each activity.
+    pub activities: std::collections::BTreeMap<&'static str, f64>,
+    pub tasks: Vec<TaskReport>,
+    pub detours: Vec<DetourReport>,
+}
+
+#[derive(Debug, serde::Serialize)]
+pub(crate) struct TaskReport {
+    pub task: String,
+    pub seconds: f64,
+    pub activities: std::collections::BTreeMap<&'static str, f64>,
+    /// The nearest approach: metres, and between what.
+    pub clearance: Option<Clearance>,
+}
+
+#[derive(Debug, serde::Serialize)]
+pub(crate) struct Clearance {
+    pub distance: f64,
+    pub what: String,
+    pub other: String,
+}
+
+#[derive(Debug, serde::Serialize)]
+pub(crate) struct DetourReport {
+    pub step: String,
+    pub around: String,
+    pub mover: String,
+    pub waypoints: usize,
+    pub seconds: f64,
+    pub default_seconds: f64,
+}
+
+fn activities(seconds: &[f64; 5]) -> std::collections::BTreeMap<&'static str, f64> {
+    crate::traj::steps::Activity::ALL
+        .iter()
+        .zip(seconds)
+        .map(|(a, s)| (a.name(), *s))
+        .collect()
+}
+
+impl CycleReport {
+    fn new(
+        model: &crate::sema::Model,
+        compiled: &crate::traj::lower::Compiled,
+        samples: u64,
+        rate: f64,
+    ) -> CycleReport {
+        let trajectory = &compiled.trajectory;
+        let breakdown = trajectory.breakdown();
+        let mut total = [0.0; 5];
+        for t in &breakdown {
+            for (k, s) in t.activities.iter().enumerate() {
+                total[k] += s;
             }
-        })
-        .collect();
-    for d in &compiled.detours {
-        lines.push(format!(
-            "{:>12}  `{}` went around `{}` that `{}` met: {} waypoints, {:.3} s instead of {:.3} s",
-            "planned",
-            trajectory.steps[d.step].label,
-            d.hit.other,
-            d.hit.what,
-            d.waypoints.len(),
-            d.duration,
-            d.default_duration
-        ));
+        }
+        let tasks =
+            breakdown
+                .iter()
+                .map(|t| TaskReport {
+                    task: t.label.clone(),
+                    seconds: t.total,
+                    activities: activities(&t.activities),
+                    clearance: compiled.nearest.iter().find(|n| n.task == t.task).map(|n| {
+                        Clearance {
+                            distance: n.distance,
+                            what: n.what.clone(),
+                            other: n.other.clone(),
+                        }
+                    }),
+                })
+                .collect();
+        let detours = compiled
+            .detours
+            .iter()
+            .map(|d| DetourReport {
+                step: trajectory.steps[d.step].label.clone(),
+                around: d.hit.other.clone(),
+                mover: d.hit.what.clone(),
+                waypoints: d.waypoints.len(),
+                seconds: d.duration,
+                default_seconds: d.default_duration,
+            })
+            .collect();
+        CycleReport {
+            program: model.program.name.clone(),
+            cycle: trajectory.duration(),
+            samples,
+            rate,
+            activities: activities(&total),
+            tasks,
+            detours,
+        }
     }
-    lines
+
+    /// The report for people: a line a task (its time, the time of each
+    /// activity, its nearest approach), the paths planned, the cycle.
+    fn lines(&self) -> Vec<String> {
+        let names = crate::traj::steps::Activity::ALL.map(|a| a.name());
+        let row = |label: &str, seconds: f64, each: &std::collections::BTreeMap<&str, f64>| {
+            let mut line = format!("{label:>12}  {seconds:8.3} s");
+            for n in names {
+                line.push_str(&format!("  {:>8.3}", each.get(n).copied().unwrap_or(0.0)));
+            }
+            line
+        };
+        let mut head = format!("{:>12}  {:>10}", "", "");
+        for n in names {
+            head.push_str(&format!("  {n:>8}"));
+        }
+        let mut lines = vec![head.trim_end().to_string()];
+        for t in &self.tasks {
+            let mut line = row(&t.task, t.seconds, &t.activities);
+            if let Some(c) = &t.clearance {
+                line.push_str(&format!(
+                    "  clear by {} mm ({} to {})",
+                    crate::base::mm(c.distance, 1),
+                    c.what,
+                    c.other
+                ));
+            }
+            lines.push(line);
+        }
+        for d in &self.detours {
+            lines.push(format!(
+                "{:>12}  `{}` went around `{}` that `{}` met: {} waypoints, {:.3} s instead of {:.3} s",
+                "planned", d.step, d.around, d.mover, d.waypoints, d.seconds, d.default_seconds
+            ));
+        }
+        let mut cycle = row("cycle", self.cycle, &self.activities);
+        cycle.push_str(&format!("  ({} samples at {} Hz)", self.samples, self.rate));
+        lines.push(cycle);
+        lines
+    }
+}
+
+/// How the samples are written: at `rate` Hz, as ROS JSON (naming the
+/// `parts` the gripper's goals grasp) or CSV (with the velocities and
+/// accelerations if `derivatives`).
+#[derive(Clone, Copy)]
+pub(crate) struct Output<'a> {
+    pub rate: f64,
+    pub json: bool,
+    pub derivatives: bool,
+    pub parts: &'a [String],
 }
 
 /// Write the samples at `rate` Hz into `output` (standard output when
@@ -99,10 +235,14 @@ pub(crate) fn write_samples(
     file: &SourceFile,
     trajectory: &Trajectory,
     output: Option<&Path>,
-    rate: f64,
-    json: bool,
-    derivatives: bool,
+    format: &Output<'_>,
 ) -> Result<(), ExitCode> {
+    let Output {
+        rate,
+        json,
+        derivatives,
+        parts,
+    } = *format;
     // Every sample is validated as it is written (E0320–E0325). A file is
     // written atomically, so a refused sample leaves no file; standard output,
     // a device or a FIFO cannot take back what they were given, so for them
@@ -119,7 +259,7 @@ pub(crate) fn write_samples(
     let mut samples = trajectory.samples(rate);
     let write = |w: &mut dyn Write| {
         if json {
-            crate::emit::trajectory::write_ros(w, &mut samples)
+            crate::emit::trajectory::write_ros(w, &mut samples, parts)
         } else {
             crate::emit::trajectory::write_csv(w, &mut samples, derivatives)
         }
@@ -186,16 +326,36 @@ mod tests {
         let dir = tempfile::tempdir().expect("a scratch directory");
         for (name, json) in [("out.csv", false), ("out.json", true)] {
             let out = dir.path().join(name);
-            let code = write_samples(&file, &trajectory, Some(&out), 100.0, json, true)
-                .expect_err("refused");
+            let code = write_samples(
+                &file,
+                &trajectory,
+                Some(&out),
+                &Output {
+                    rate: 100.0,
+                    json,
+                    derivatives: true,
+                    parts: &[],
+                },
+            )
+            .expect_err("refused");
             assert_eq!(status(code), status(ExitCode::from(1)));
             let left: Vec<_> = std::fs::read_dir(dir.path()).expect("listed").collect();
             assert_eq!(left.len(), 0, "{name}: no file, no temporary");
         }
         let out = dir.path().join("old.csv");
         std::fs::write(&out, "the earlier output\n").expect("written");
-        let code = write_samples(&file, &trajectory, Some(&out), 100.0, false, false)
-            .expect_err("refused");
+        let code = write_samples(
+            &file,
+            &trajectory,
+            Some(&out),
+            &Output {
+                rate: 100.0,
+                json: false,
+                derivatives: false,
+                parts: &[],
+            },
+        )
+        .expect_err("refused");
         assert_eq!(status(code), status(ExitCode::from(1)));
         assert_eq!(
             std::fs::read_to_string(&out).expect("kept"),
@@ -203,8 +363,18 @@ mod tests {
         );
         assert_eq!(std::fs::read_dir(dir.path()).expect("listed").count(), 1);
         // Standard output: refused before the first byte.
-        let code =
-            write_samples(&file, &trajectory, None, 100.0, false, false).expect_err("refused");
+        let code = write_samples(
+            &file,
+            &trajectory,
+            None,
+            &Output {
+                rate: 100.0,
+                json: false,
+                derivatives: false,
+                parts: &[],
+            },
+        )
+        .expect_err("refused");
         assert_eq!(status(code), status(ExitCode::from(1)));
     }
 
@@ -227,7 +397,18 @@ mod tests {
         let (file, trajectory) = sample4();
         let dir = tempfile::tempdir().expect("a scratch directory");
         let out = dir.path().join("out.csv");
-        write_samples(&file, &trajectory, Some(&out), 10.0, false, false).expect("written");
+        write_samples(
+            &file,
+            &trajectory,
+            Some(&out),
+            &Output {
+                rate: 10.0,
+                json: false,
+                derivatives: false,
+                parts: &[],
+            },
+        )
+        .expect("written");
         let csv = std::fs::read_to_string(&out).expect("written");
         assert_eq!(
             csv.lines().count() as u64,

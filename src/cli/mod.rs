@@ -64,21 +64,13 @@ pub fn run(command: Command) -> ExitCode {
             ..
         } => compile::steps(&file, output.as_deref(), format),
         Command::Compile {
-            format: Format::Json,
-            ..
-        } => {
-            say!(
-                "error: `--format json` is for `--emit steps`; a trajectory's format follows the output file's extension (`.csv` or `.json`)"
-            );
-            ExitCode::from(2)
-        }
-        Command::Compile {
             file,
             output,
             rate,
             derivatives,
+            format,
             ..
-        } => compile::compile(&file, output.as_deref(), rate, derivatives),
+        } => compile::compile(&file, output.as_deref(), rate, derivatives, format),
         Command::Plan {
             file,
             format,

@@ -5,6 +5,7 @@
 //! [`validate::refused`] (the violation is [`Samples::refusal`]), and the
 //! atomic file writer then leaves no file ([`crate::io::write_atomic_with`]).
 
+use crate::traj::steps::GripperEvent;
 use crate::traj::{KinError, Sample, Samples, Trajectory, validate};
 use serde::Serialize;
 use std::fmt::Write;
@@ -122,6 +123,14 @@ pub struct Duration {
     pub nanosec: u32,
 }
 
+/// `std_msgs/Header`: the stamp left at zero (a controller stamps the goal
+/// when it sends it), the frame the robot's base.
+#[derive(Debug, Serialize, PartialEq)]
+pub struct Header {
+    pub stamp: Duration,
+    pub frame_id: String,
+}
+
 /// `trajectory_msgs/JointTrajectoryPoint`.
 #[derive(Debug, Serialize)]
 pub struct Point {
@@ -131,12 +140,48 @@ pub struct Point {
     pub time_from_start: Duration,
 }
 
-/// `trajectory_msgs/JointTrajectory` (the header left empty).
+/// `trajectory_msgs/JointTrajectory`.
 #[derive(Debug, Serialize)]
 pub struct JointTrajectory {
+    pub header: Header,
     pub joint_names: Vec<String>,
     pub points: Vec<Point>,
 }
+
+/// `control_msgs/GripperCommand`: the jaws' opening, m, and the most force
+/// to use (0: the gripper's own setting).
+#[derive(Debug, Serialize, PartialEq)]
+pub struct GripperCommand {
+    pub position: f64,
+    pub max_effort: f64,
+}
+
+/// A goal for a `control_msgs/action/GripperCommand` server, and when to
+/// send it (from the trajectory's start): the jaws close on a part at the
+/// start of its grasp dwell, and open at the start of its release dwell.
+#[derive(Debug, Serialize, PartialEq)]
+pub struct GripperGoal {
+    pub time_from_start: Duration,
+    pub command: GripperCommand,
+    /// `close` or `open`.
+    pub event: &'static str,
+    /// The part grasped or released.
+    pub part: String,
+}
+
+/// The whole program for a controller: the joint trajectory of a
+/// `control_msgs/action/FollowJointTrajectory` goal, and the gripper's goals
+/// along it (see docs/compiling.md, section 8).
+#[derive(Debug, Serialize)]
+pub struct RosProgram {
+    /// `asmc/ros/1`: the layout of this document.
+    pub format: &'static str,
+    pub joint_trajectory: JointTrajectory,
+    pub gripper_commands: Vec<GripperGoal>,
+}
+
+/// The layout of [`RosProgram`].
+pub const ROS_FORMAT: &str = "asmc/ros/1";
 
 pub fn duration(seconds: f64) -> Duration {
     let total = (seconds * 1e9).round() as i64;
@@ -164,22 +209,71 @@ fn joint_names(trajectory: &Trajectory) -> Vec<String> {
         .collect()
 }
 
-/// The `JointTrajectory` at `rate` Hz, or the violation that refuses it.
-pub fn ros(trajectory: &Trajectory, rate: f64) -> Result<JointTrajectory, Box<KinError>> {
-    Ok(JointTrajectory {
-        joint_names: joint_names(trajectory),
-        points: trajectory.sample(rate)?.iter().map(point).collect(),
+fn header(trajectory: &Trajectory) -> Header {
+    Header {
+        stamp: duration(0.0),
+        frame_id: trajectory.robot.base_frame.clone(),
+    }
+}
+
+/// The gripper's goals of a trajectory, in time order; `parts` are the
+/// parts' names, by id.
+pub fn gripper_goals(trajectory: &Trajectory, parts: &[String]) -> Vec<GripperGoal> {
+    let mut out = Vec::new();
+    let mut time = 0.0;
+    for segment in &trajectory.segments {
+        let step = trajectory.step_of(segment);
+        if let Some(event) = step.gripper {
+            let (event, id) = match event {
+                GripperEvent::Close(p) => ("close", p),
+                GripperEvent::Open(p) => ("open", p),
+            };
+            out.push(GripperGoal {
+                time_from_start: duration(time),
+                command: GripperCommand {
+                    position: step.jaws,
+                    max_effort: 0.0,
+                },
+                event,
+                part: parts.get(id.0).cloned().unwrap_or_default(),
+            });
+        }
+        time += segment.duration;
+    }
+    out
+}
+
+/// The program at `rate` Hz, or the violation that refuses it.
+pub fn ros(
+    trajectory: &Trajectory,
+    rate: f64,
+    parts: &[String],
+) -> Result<RosProgram, Box<KinError>> {
+    Ok(RosProgram {
+        format: ROS_FORMAT,
+        joint_trajectory: JointTrajectory {
+            header: header(trajectory),
+            joint_names: joint_names(trajectory),
+            points: trajectory.sample(rate)?.iter().map(point).collect(),
+        },
+        gripper_commands: gripper_goals(trajectory, parts),
     })
 }
 
-/// The `JointTrajectory` as compact JSON and a newline, written point by
-/// point as the samples come: the same bytes as serializing [`ros`] whole.
+/// The program as compact JSON and a newline, written point by point as
+/// the samples come: the same bytes as serializing [`ros`] whole.
 pub fn write_ros<W: std::io::Write + ?Sized>(
     out: &mut W,
     samples: &mut Samples<'_>,
+    parts: &[String],
 ) -> std::io::Result<()> {
-    out.write_all(b"{\"joint_names\":")?;
-    serde_json::to_writer(&mut *out, &joint_names(samples.trajectory()))?;
+    let trajectory = samples.trajectory();
+    out.write_all(b"{\"format\":")?;
+    serde_json::to_writer(&mut *out, ROS_FORMAT)?;
+    out.write_all(b",\"joint_trajectory\":{\"header\":")?;
+    serde_json::to_writer(&mut *out, &header(trajectory))?;
+    out.write_all(b",\"joint_names\":")?;
+    serde_json::to_writer(&mut *out, &joint_names(trajectory))?;
     out.write_all(b",\"points\":[")?;
     for (i, s) in samples.enumerate() {
         let s = checked(s)?;
@@ -188,5 +282,7 @@ pub fn write_ros<W: std::io::Write + ?Sized>(
         }
         serde_json::to_writer(&mut *out, &point(&s))?;
     }
-    out.write_all(b"]}\n")
+    out.write_all(b"]},\"gripper_commands\":")?;
+    serde_json::to_writer(&mut *out, &gripper_goals(trajectory, parts))?;
+    out.write_all(b"}\n")
 }

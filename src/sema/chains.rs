@@ -132,6 +132,7 @@ pub(super) fn serial(
         home: Vec::new(),
         meshes: Vec::new(),
         link_radii: Vec::new(),
+        base_frame: None,
     })
 }
 
@@ -238,6 +239,7 @@ pub(super) fn dh(
         home: Vec::new(),
         meshes: Vec::new(),
         link_radii: Vec::new(),
+        base_frame: None,
     })
 }
 

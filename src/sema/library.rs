@@ -96,6 +96,7 @@ pub(super) fn from_library(
         home: entry.home,
         meshes: Vec::new(),
         link_radii: entry.radii,
+        base_frame: None,
     })
 }
 

@@ -289,6 +289,7 @@ fn assemble(
         program: model::Program {
             name: prog.name.name.clone(),
             cell: prog.cell.name.clone(),
+            blend: checked.blend,
             tasks: checked.tasks,
             span: prog.span,
             head: prog.name.span.to(prog.cell.span),

@@ -199,6 +199,9 @@ pub struct Robot {
     /// one per joint: the link it moves), where the maker's drawings give
     /// them; empty for a radius from the arm's length.
     pub link_radii: Vec<f64>,
+    /// The name of its base frame, as the controller's messages give it:
+    /// the URDF's root link, else `base_link` (the ROS-Industrial name).
+    pub base_frame: String,
     pub span: Span,
 }
 
@@ -351,6 +354,9 @@ impl GripperShape {
 pub struct Program {
     pub name: String,
     pub cell: String,
+    /// The radius every `move` rounds its via points within (m), unless it
+    /// gives its own; 0 when the header gives none.
+    pub blend: f64,
     /// One task per part, in the taught order: `tasks[i]` places `PartId(i)`.
     pub tasks: Vec<Task>,
     pub span: Span,
@@ -415,6 +421,8 @@ pub enum OpKind {
         via: Vec<[f64; 3]>,
         to: Pose,
         linear: bool,
+        /// Its own `blend` radius, m (the program's when `None`).
+        blend: Option<f64>,
     },
     Rotate {
         angle: f64,

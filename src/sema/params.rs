@@ -28,6 +28,27 @@ pub fn distance(units: &Units, q: &Quantity, what: &str, errors: &mut Vec<SemaEr
     v
 }
 
+/// A `blend` radius in metres: at least 0 (0: the tool stops at each via),
+/// at most [`MAX_DISTANCE`].
+pub fn blend(units: &Units, q: &Quantity, errors: &mut Vec<SemaError>) -> f64 {
+    let before = errors.len();
+    let v = units.si(q, Kind::LENGTH, errors);
+    if errors.len() == before && !(0.0..=MAX_DISTANCE).contains(&v) {
+        errors.push(SemaError::OutOfRange {
+            what: "a blend radius".into(),
+            bound: "at least 0 and at most 2 m",
+            value: printer::quantity(q),
+            span: q.span,
+            help: "how far from a via point the tool may pass: a few millimetres to a few tens; `blend 0 mm` stops at every via".into(),
+        });
+    }
+    if v.is_finite() {
+        v.clamp(0.0, MAX_DISTANCE)
+    } else {
+        0.0
+    }
+}
+
 /// `speed s%` as a fraction of the robot's limits, in (0, 1].
 pub fn speed(q: &Quantity, errors: &mut Vec<SemaError>) -> f64 {
     if q.value.is_nan() {

@@ -33,6 +33,8 @@ pub struct Context<'a> {
 pub struct Checked {
     pub order: Vec<usize>,
     pub tasks: Vec<Task>,
+    /// The header's `blend` radius, m (0 when none).
+    pub blend: f64,
 }
 
 #[derive(Clone, Copy)]
@@ -124,9 +126,14 @@ pub fn check(program: &ast::Program, cx: &Context<'_>, errors: &mut Vec<SemaErro
             });
         }
     }
+    let blend = program
+        .blend
+        .as_ref()
+        .map_or(0.0, |b| params::blend(cx.units, b, errors));
     Checked {
         order: walk.order,
         tasks,
+        blend,
     }
 }
 
@@ -228,7 +235,11 @@ impl Walk<'_, '_> {
                 }
             }
             ast::OpKind::Move {
-                via, to, linear, ..
+                via,
+                to,
+                linear,
+                blend,
+                ..
             } => {
                 let holding = t.held.as_ref().filter(|h| h.part == part);
                 let mut to_si = pose(cx.units, to, errors);
@@ -259,6 +270,7 @@ impl Walk<'_, '_> {
                     via: via.iter().map(|p| point(cx.units, p, errors)).collect(),
                     to: to_si,
                     linear: *linear,
+                    blend: blend.as_ref().map(|b| params::blend(cx.units, b, errors)),
                 }
             }
             ast::OpKind::Rotate { angle, axis, .. } => {

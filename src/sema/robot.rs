@@ -117,6 +117,7 @@ pub fn check_robot(
         home: built.home,
         meshes: built.meshes,
         link_radii: built.link_radii,
+        base_frame: built.base_frame.unwrap_or_else(|| "base_link".into()),
         config,
         span,
     })
@@ -135,6 +136,8 @@ pub struct Built {
     pub meshes: Vec<crate::kin::urdf::LinkMesh>,
     /// The radii of the links as bars, where the maker's drawings give them.
     pub link_radii: Vec<f64>,
+    /// The base link's name, where a URDF gives it.
+    pub base_frame: Option<String>,
 }
 
 fn gather<'a>(robot: &'a ast::Robot, units: &Units, errors: &mut Vec<SemaError>) -> Members<'a> {

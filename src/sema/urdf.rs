@@ -123,6 +123,7 @@ pub(super) fn from_urdf(b: Block<'_>, units: &Units, errors: &mut Vec<SemaError>
         home: Vec::new(),
         meshes: chain.meshes,
         link_radii: Vec::new(),
+        base_frame: Some(chain.root.clone()),
     })
 }
 

@@ -648,5 +648,6 @@ pub(super) fn check_cylindrical(
         home: Vec::new(),
         meshes: Vec::new(),
         link_radii: crate::kin::library::CYLINDRICAL_RADII[..=n].to_vec(),
+        base_frame: None,
     })
 }

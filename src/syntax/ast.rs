@@ -432,6 +432,9 @@ impl LimitKind {
 pub struct Program {
     pub name: Ident,
     pub cell: Ident,
+    /// `blend r` on the header: the radius every `move` rounds its via
+    /// points within, unless it says otherwise.
+    pub blend: Option<Quantity>,
     pub tasks: Vec<Task>,
     pub inner_comments: Vec<Comment>,
     pub span: Span,
@@ -473,12 +476,13 @@ pub enum OpKind {
         depart: Option<Quantity>,
         speed: Option<Quantity>,
     },
-    /// `move P [via a, b] to pose [linear] [speed s%]`.
+    /// `move P [via a, b] to pose [linear] [blend r] [speed s%]`.
     Move {
         part: Ident,
         via: Vec<Point3>,
         to: Pose,
         linear: bool,
+        blend: Option<Quantity>,
         speed: Option<Quantity>,
     },
     /// `rotate P by angle about axis [speed s%]`.

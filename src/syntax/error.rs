@@ -539,6 +539,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         approach | kw_approach => "`approach`",
         depart | kw_depart => "`depart`",
         speed | kw_speed => "`speed`",
+        blend | kw_blend => "`blend`",
         compliance | kw_with => "`with compliance`",
         kw_compliance => "`compliance`",
         csg => "a solid",

@@ -496,12 +496,17 @@ impl Builder<'_> {
         let mut k = kids(pair);
         let name = self.ident(k.expect(Rule::ident)?);
         let cell = self.ident(k.expect(Rule::ident)?);
+        let blend = match k.optional(Rule::blend) {
+            Some(b) => Some(self.quantity(kids(b).expect(Rule::quantity)?)?),
+            None => None,
+        };
         let tasks = k.map(|t| self.task(t)).collect::<Result<_>>()?;
         let inner_comments = self.inner(span);
         let comments = self.attach(leading, span);
         Ok(Program {
             name,
             cell,
+            blend,
             tasks,
             inner_comments,
             span,
@@ -563,6 +568,7 @@ impl Builder<'_> {
                     via,
                     to,
                     linear,
+                    blend: param(&mut k, Rule::blend)?,
                     speed: param(&mut k, Rule::speed)?,
                 }
             }

@@ -220,7 +220,11 @@ impl Printer {
             ),
             Item::Program(prog) => self.block(
                 &prog.comments,
-                &format!("program {} on {}", prog.name.name, prog.cell.name),
+                &{
+                    let mut head = format!("program {} on {}", prog.name.name, prog.cell.name);
+                    distance(&mut head, "blend", &prog.blend);
+                    head
+                },
                 &prog.inner_comments,
                 prog.tasks.is_empty(),
                 |p| {
@@ -396,6 +400,7 @@ pub fn operation(op: &OpKind) -> String {
             via,
             to,
             linear,
+            blend,
             ..
         } => {
             let mut text = format!("move {}", part.name);
@@ -407,6 +412,7 @@ pub fn operation(op: &OpKind) -> String {
             if *linear {
                 text.push_str(" linear");
             }
+            distance(&mut text, "blend", blend);
             text
         }
         OpKind::Rotate {

@@ -14,10 +14,12 @@
 
 use super::collide::{self, Collision};
 use super::error::KinError;
-use super::profile::{Limits, Profile, min_time};
+use super::path::{JointPath, TimedPath};
+use super::profile::Limits;
 use super::rrt::NoPath;
 use super::solve::{self, Solution};
-use super::steps::{self, PathKind, Step};
+use super::steps::{self, PathKind, Step, StepKind};
+use super::timing;
 use super::{Leg, Line, Motion, Segment, Trajectory, joint_limits, joint_motion};
 use crate::base::{self, JointKind};
 use crate::geom::Scene;
@@ -354,7 +356,12 @@ impl<'a> Lowering<'a> {
             };
             let step = &trajectory.steps[hit.step];
             let index = trajectory.segments.iter().position(|s| s.step == hit.step);
+            // A stretch of a blended path does not start or end at rest: no
+            // detour can replace it alone.
+            let blended =
+                index.is_some_and(|i| matches!(trajectory.segments[i].motion, Motion::Path { .. }));
             let plannable = matches!(step.path, PathKind::Joint | PathKind::Home)
+                && !blended
                 && !detours.iter().any(|d| d.step == hit.step);
             let outcome = match index {
                 Some(i) if plannable => Some(
@@ -418,10 +425,32 @@ pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64
     let full = joint_limits(robot, 1.0);
     let mut q = q.to_vec();
     let mut segments = Vec::with_capacity(solutions.len());
-    for (index, (step, solution)) in steps.iter().zip(solutions).enumerate() {
+    let mut index = 0;
+    while index < solutions.len() {
+        if let Some(run) = blended_run(steps, solutions, index) {
+            let limits = joint_limits(robot, steps[index].speed);
+            let blended = blend(
+                robot,
+                &steps[run.clone()],
+                &solutions[run.clone()],
+                &q,
+                &limits,
+            );
+            for (k, mut segment) in blended.into_iter().enumerate() {
+                segment.step = run.start + k;
+                q.clone_from(&segment.to);
+                segments.push(segment);
+            }
+            index = run.end;
+            continue;
+        }
+        let (step, solution) = (&steps[index], &solutions[index]);
         let closed = step.carried.is_some();
         let (motion, to, duration) = match (solution, step.path) {
-            (Solution::Stay, _) => continue,
+            (Solution::Stay, _) => {
+                index += 1;
+                continue;
+            }
             (Solution::Joints(to), PathKind::Dwell { seconds }) => {
                 (Motion::Dwell, to.clone(), seconds)
             }
@@ -443,12 +472,13 @@ pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64
                         _ => 1.0,
                     };
                 let length = (to.translation.vector - from.translation.vector).norm();
-                let path_limits = line_limits(&joint_limits(robot, scale), joints, length);
-                let duration = min_time(length, &path_limits);
+                let nodes = timing::Nodes::new(joints, length);
+                let timing = timing::time(&nodes, &nodes.grid(length), &joint_limits(robot, scale));
+                let duration = timing.duration();
                 let motion = Motion::Linear(Box::new(Line {
                     from: *from,
                     to: *to,
-                    profile: Profile::new(length, duration, &path_limits),
+                    timing,
                     nodes: joints.clone(),
                 }));
                 let end = joints.last().cloned().unwrap_or_else(|| q.clone());
@@ -463,55 +493,135 @@ pub fn time_from(robot: &Robot, steps: &[Step], solutions: &[Solution], q: &[f64
             closed,
             step: index,
         });
+        index += 1;
     }
     segments
 }
 
-/// The limits of the distance travelled along a line whose joint values
-/// every `length / (joints.len() − 1)` are `joints`: the joints' limits over
-/// the largest joint derivatives along it.
-fn line_limits(limits: &[Limits], joints: &[Vec<f64>], length: f64) -> Limits {
-    let n = joints.len().saturating_sub(1).max(1);
-    let du = length / n as f64;
-    let (mut dq, mut ddq) = (vec![0.0f64; limits.len()], vec![0.0f64; limits.len()]);
-    for i in 0..joints.len().saturating_sub(1) {
-        for k in 0..limits.len() {
-            dq[k] = dq[k].max(((joints[i + 1][k] - joints[i][k]) / du).abs());
-            if i > 0 {
-                ddq[k] = ddq[k].max(
-                    ((joints[i + 1][k] - 2.0 * joints[i][k] + joints[i - 1][k]) / (du * du)).abs(),
-                );
-            }
-        }
-    }
-    let mut v = f64::INFINITY;
-    let mut j = f64::INFINITY;
-    for (k, l) in limits.iter().enumerate() {
-        if dq[k] > 1e-12 {
-            v = v.min(0.95 * l.v / dq[k]);
-            if let Some(jm) = l.j {
-                j = j.min(0.9 * jm / dq[k]);
-            }
-        }
-    }
-    // Curvature eats into the acceleration budget: a_j ≥ |q''| v² + |q'| a.
-    let a = loop {
-        let mut a = f64::INFINITY;
-        for (k, l) in limits.iter().enumerate() {
-            if dq[k] > 1e-12 {
-                a = a.min((0.95 * l.a - ddq[k] * v * v) / dq[k]);
-            }
-        }
-        if a > 0.0 || !v.is_finite() {
-            break a;
-        }
-        v *= 0.5;
+/// The steps from `index` that one blended path moves: via points rounded
+/// (a `blend` radius), all joint moves of one operation, and the step after
+/// the last of them if it is a joint move too (its end the path's end);
+/// `None` when the step at `index` starts no such run.
+fn blended_run(
+    steps: &[Step],
+    solutions: &[Solution],
+    index: usize,
+) -> Option<std::ops::Range<usize>> {
+    let joint = |i: usize| {
+        matches!(steps[i].path, PathKind::Joint)
+            && matches!(solutions.get(i), Some(Solution::Joints(_)))
+            && (steps[i].task, steps[i].op) == (steps[index].task, steps[index].op)
     };
-    Limits {
-        v: if v.is_finite() { v } else { 1.0 },
-        a: if a.is_finite() && a > 0.0 { a } else { 1.0 },
-        j: j.is_finite().then_some(j),
+    let rounded = |i: usize| joint(i) && steps[i].kind == StepKind::Via && steps[i].blend > 0.0;
+    if !rounded(index) {
+        return None;
     }
+    let mut end = index;
+    while end < solutions.len() && rounded(end) {
+        end += 1;
+    }
+    // Otherwise (a `linear` goal) the last via is where the path stops.
+    if end < solutions.len() && joint(end) {
+        end += 1;
+    }
+    (end - index >= 2).then_some(index..end)
+}
+
+/// The segments of a run of joint moves through rounded via points, from
+/// the joint values `q`: one path, each corner rounded so that the tool
+/// passes within the via's `blend` radius of it, timed as a whole; each
+/// step's segment ends where the path passes its via (the middle of the
+/// blend).
+fn blend(
+    robot: &Robot,
+    steps: &[Step],
+    solutions: &[Solution],
+    q: &[f64],
+    limits: &[Limits],
+) -> Vec<Segment> {
+    let mut points = vec![q.to_vec()];
+    points.extend(solutions.iter().filter_map(|s| match s {
+        Solution::Joints(q) => Some(q.clone()),
+        _ => None,
+    }));
+    let deltas: Vec<f64> = (1..points.len() - 1)
+        .map(|i| {
+            let radius = steps[i - 1].blend;
+            corner_cut(robot, &points[i - 1], &points[i], &points[i + 1], radius)
+        })
+        .collect();
+    let path = JointPath::new(&points, &deltas);
+    let marks = path.marks().to_vec();
+    let timed = std::sync::Arc::new(TimedPath::new(path, limits));
+    let total = timed.duration();
+    let mut out = Vec::with_capacity(steps.len());
+    let (mut t0, mut from) = (0.0, q.to_vec());
+    for (k, step) in steps.iter().enumerate() {
+        let last = k + 1 == steps.len();
+        // A waypoint repeating the one before was dropped: the step takes no time.
+        let t1 = match marks.get(k) {
+            Some(&m) if !last => timed.time_at(m).clamp(t0, total),
+            _ => total,
+        };
+        let to = if last {
+            points[points.len() - 1].clone()
+        } else {
+            timed.positions(t1)
+        };
+        out.push(Segment {
+            motion: Motion::Path {
+                timed: timed.clone(),
+                start: t0,
+            },
+            from: std::mem::replace(&mut from, to.clone()),
+            to,
+            duration: t1 - t0,
+            closed: step.carried.is_some(),
+            step: 0,
+        });
+        t0 = t1;
+    }
+    out
+}
+
+/// How far along each leg (in joint space) the corner at `via`, between
+/// `before` and `after`, is cut so that the tool's point stays within
+/// `radius` of where it is at the via: the largest cut, at most half of
+/// either leg, whose blend passes that check at 17 points along it.
+fn corner_cut(robot: &Robot, before: &[f64], via: &[f64], after: &[f64], radius: f64) -> f64 {
+    let at_via = crate::kin::tool_frame(robot, via).translation.vector;
+    let dist = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let most = 0.5 * dist(before, via).min(dist(via, after));
+    let within = |delta: f64| {
+        let path = JointPath::new(&[before.to_vec(), via.to_vec(), after.to_vec()], &[delta]);
+        let mid = path.marks()[0];
+        (0..=16).all(|i| {
+            let s = mid - delta + 2.0 * delta * f64::from(i) / 16.0;
+            let p = crate::kin::tool_frame(robot, &path.at(s))
+                .translation
+                .vector;
+            (p - at_via).norm() <= radius
+        })
+    };
+    if most <= 0.0 || within(most) {
+        return most.max(0.0);
+    }
+    let (mut lo, mut hi) = (0.0, most);
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        if within(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }
 
 /// The first operation at whose end the cycle passes [`MAX_CYCLE`], among the
@@ -559,6 +669,7 @@ fn collision_error(trajectory: &Trajectory, hit: Collision, no_path: Option<NoPa
         Some(NoPath::StartBlocked) => "where the move starts the robot already touches it (or comes within the cell's clearance); move what it touches, or change the order".into(),
         Some(NoPath::GoalBlocked) => "where the move ends the robot would touch it (or come within the cell's clearance); move the goal, or change the order".into(),
         _ if matches!(step.path, PathKind::Linear { .. }) => "a straight line cannot go around it; give the parts room, move the stock or the goal, or change the order".into(),
+        _ if blended(trajectory, hit.step) => "the path rounds its via points (`blend`) and the rounding crosses it; use a smaller `blend`, or add a via around it".into(),
         _ => "the path crosses a solid already there; add a `via` point around it, or change the order".into(),
     };
     KinError::Collision {
@@ -574,6 +685,14 @@ fn collision_error(trajectory: &Trajectory, hit: Collision, no_path: Option<NoPa
         help,
         hit,
     }
+}
+
+/// Whether step `step` is moved by a stretch of a blended path.
+fn blended(trajectory: &Trajectory, step: usize) -> bool {
+    trajectory
+        .segments
+        .iter()
+        .any(|s| s.step == step && matches!(s.motion, Motion::Path { .. }))
 }
 
 pub(crate) fn mm(metres: f64) -> String {

@@ -5,10 +5,13 @@
 pub mod collide;
 pub(crate) mod error;
 pub mod lower;
+pub mod path;
 pub mod profile;
 pub mod rrt;
 pub mod solve;
 pub mod steps;
+pub mod timing;
+pub mod topp;
 pub mod validate;
 
 pub use error::KinError;
@@ -33,6 +36,12 @@ pub enum Motion {
     /// A path planned around an obstacle: straight legs in joint space,
     /// each from rest to rest.
     Planned(Vec<Leg>),
+    /// A stretch of a timed joint path (a move through blended via points,
+    /// which its steps share): from `start` into the path's time.
+    Path {
+        timed: std::sync::Arc<path::TimedPath>,
+        start: f64,
+    },
 }
 
 /// A straight leg of a planned path: the joints move from `from` to `to` in
@@ -107,14 +116,15 @@ fn leg_at(legs: &[Leg], t: f64) -> Option<(&Leg, f64)> {
     None
 }
 
-/// A straight line of the tool, timed by a profile of the distance
-/// travelled; `nodes` are the joint values at most every millimetre along it
-/// (the branch each sample is solved on).
+/// A straight line of the tool, timed by the distance travelled along it
+/// (time-optimal under the joints' limits, [`timing`]); `nodes` are the
+/// joint values at most every millimetre along it (the branch each sample is
+/// solved on).
 #[derive(Clone, Debug)]
 pub struct Line {
     pub from: Frame,
     pub to: Frame,
-    pub profile: Profile,
+    pub timing: timing::Timing,
     pub nodes: Vec<Vec<f64>>,
 }
 
@@ -147,6 +157,17 @@ pub struct Trajectory {
     pub robot: std::sync::Arc<Robot>,
     pub steps: Vec<steps::Step>,
     pub segments: Vec<Segment>,
+}
+
+/// The time a task takes, and each activity in it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskTime {
+    /// The task's label (`home` for the return home) and index.
+    pub label: String,
+    pub task: Option<usize>,
+    pub total: f64,
+    /// Seconds of each of [`steps::Activity::ALL`].
+    pub activities: [f64; 5],
 }
 
 /// One sample of the trajectory.
@@ -182,12 +203,33 @@ impl Trajectory {
 
     /// The cycle time of each task, in order: `(label, seconds)`.
     pub fn task_times(&self) -> Vec<(String, f64)> {
-        let mut out: Vec<(String, f64)> = Vec::new();
+        self.breakdown()
+            .into_iter()
+            .map(|t| (t.label, t.total))
+            .collect()
+    }
+
+    /// The time of each task, in order, and of each activity in it (in the
+    /// order of [`steps::Activity::ALL`]).
+    pub fn breakdown(&self) -> Vec<TaskTime> {
+        let mut out: Vec<TaskTime> = Vec::new();
         for s in &self.segments {
-            let task = &self.step_of(s).task_label;
-            match out.last_mut() {
-                Some((label, t)) if label == task => *t += s.duration,
-                _ => out.push((task.clone(), s.duration)),
+            let step = self.step_of(s);
+            let k = steps::Activity::ALL
+                .iter()
+                .position(|a| *a == step.kind.activity())
+                .unwrap_or(0);
+            if out.last().is_none_or(|t| t.label != step.task_label) {
+                out.push(TaskTime {
+                    label: step.task_label.clone(),
+                    task: step.task,
+                    total: 0.0,
+                    activities: [0.0; 5],
+                });
+            }
+            if let Some(t) = out.last_mut() {
+                t.total += s.duration;
+                t.activities[k] += s.duration;
             }
         }
         out
@@ -203,6 +245,7 @@ impl Trajectory {
                 || (s.from.clone(), vec![0.0; n], vec![0.0; n]),
                 |(leg, t)| leg.state(t),
             ),
+            Motion::Path { timed, start } => timed.state(start + t),
             Motion::Joint { profiles } => {
                 let mut q = Vec::with_capacity(n);
                 let mut qd = Vec::with_capacity(n);
@@ -218,7 +261,7 @@ impl Trajectory {
             Motion::Linear(line) => {
                 let length = line.length();
                 let at = |u: f64| self.on_line(s, line, u);
-                let (u, ud, udd) = line.profile.at(t);
+                let (u, ud, udd) = line.timing.at(t);
                 // dq/du and d²q/du² by central differences along the line,
                 // the stencil kept inside it near its ends; a step of 0.1 mm
                 // (or a thousandth of the line) keeps rounding out of q''.
@@ -246,12 +289,13 @@ impl Trajectory {
             Motion::Planned(legs) => {
                 leg_at(legs, t).map_or_else(|| s.from.clone(), |(l, t)| l.state(t).0)
             }
+            Motion::Path { timed, start } => timed.positions(start + t),
             Motion::Joint { profiles } => profiles
                 .iter()
                 .zip(&s.from)
                 .map(|(p, q)| q + p.at(t).0)
                 .collect(),
-            Motion::Linear(line) => self.on_line(s, line, line.profile.at(t).0),
+            Motion::Linear(line) => self.on_line(s, line, line.timing.at(t).0),
         }
     }
 

@@ -314,8 +314,10 @@ mod tests {
             target: Frame::identity(),
             path: PathKind::Linear { scale: 1.0 },
             speed: 1.0,
+            blend: 0.0,
             carried: None,
             gripper: None,
+            jaws: 0.1,
             task_label: "A".into(),
             label: "move P".into(),
         }

@@ -62,7 +62,58 @@ pub enum StepKind {
     Home,
 }
 
+/// What a step's time is spent on, in the cycle report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Activity {
+    /// Free motion between stations: the approaches, vias, transfers,
+    /// turns of the wrist and the return home.
+    Travel,
+    /// The straight descents to a grasp or to an insertion's start.
+    Approach,
+    /// The insertions.
+    Insert,
+    /// The straight lifts, withdrawals and retreats.
+    Depart,
+    /// The gripper closing and opening.
+    Gripper,
+}
+
+impl Activity {
+    pub const ALL: [Activity; 5] = [
+        Activity::Travel,
+        Activity::Approach,
+        Activity::Insert,
+        Activity::Depart,
+        Activity::Gripper,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Activity::Travel => "travel",
+            Activity::Approach => "approach",
+            Activity::Insert => "insert",
+            Activity::Depart => "depart",
+            Activity::Gripper => "gripper",
+        }
+    }
+}
+
 impl StepKind {
+    /// What the step's time is spent on.
+    pub fn activity(self) -> Activity {
+        match self {
+            StepKind::Approach
+            | StepKind::Via
+            | StepKind::Transfer
+            | StepKind::Rotate
+            | StepKind::Home => Activity::Travel,
+            StepKind::Descend => Activity::Approach,
+            StepKind::Insert => Activity::Insert,
+            StepKind::Lift | StepKind::Withdraw | StepKind::Retreat => Activity::Depart,
+            StepKind::Grasp | StepKind::Release => Activity::Gripper,
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             StepKind::Approach => "approach",
@@ -119,9 +170,15 @@ pub struct Step {
     /// The fraction of the joints' limits the step keeps to (its operation's
     /// `speed`; 1 when none is written).
     pub speed: f64,
+    /// The radius, m, within which the tool rounds the step's end instead of
+    /// stopping there (a via point's `blend`); 0: it stops.
+    pub blend: f64,
     /// The part in the gripper during the step.
     pub carried: Option<PartId>,
     pub gripper: Option<GripperEvent>,
+    /// How far the jaws stand apart at the step's end, m: the carried part's
+    /// width, or the gripper's full opening.
+    pub jaws: f64,
     /// The task's label (`home` for the return home), as the trajectory files
     /// name it.
     pub task_label: String,
@@ -194,8 +251,10 @@ pub fn home(model: &Model) -> Step {
         target: kin::tool_pose(&model.robot, &model.robot.home).frame(),
         path: PathKind::Home,
         speed: 1.0,
+        blend: 0.0,
         carried: None,
         gripper: None,
+        jaws: model.gripper.opening.1,
         task_label: "home".into(),
         label: "return home".into(),
     }
@@ -312,8 +371,12 @@ impl<'a> Builder<'a> {
             target: target.frame(),
             path,
             speed: self.speed,
+            blend: 0.0,
             carried: self.carried.map(|(p, _)| PartId(p)),
             gripper,
+            jaws: self.carried.map_or(self.model.gripper.opening.1, |(p, _)| {
+                self.scene.shapes[p].grasp.width
+            }),
             task_label: self.task_label.clone(),
             label,
         });
@@ -324,8 +387,14 @@ impl<'a> Builder<'a> {
         let part = task.part.0;
         match op {
             OpKind::Pick { approach, depart } => self.pick(part, *approach, *depart),
-            OpKind::Move { via, to, linear } => {
-                self.transfer(part, via, to, *linear);
+            OpKind::Move {
+                via,
+                to,
+                linear,
+                blend,
+            } => {
+                let blend = blend.unwrap_or(self.model.program.blend);
+                self.transfer(part, via, to, *linear, blend);
                 Ok(())
             }
             OpKind::Rotate { angle, axis } => self.rotate(part, *angle, *axis),
@@ -381,13 +450,17 @@ impl<'a> Builder<'a> {
         Ok(())
     }
 
-    /// Through the via points (at the yaw the part is held at) to the goal.
-    fn transfer(&mut self, part: usize, via: &[[f64; 3]], to: &Pose, linear: bool) {
+    /// Through the via points (at the yaw the part is held at, each rounded
+    /// within `blend`) to the goal.
+    fn transfer(&mut self, part: usize, via: &[[f64; 3]], to: &Pose, linear: bool, blend: f64) {
         let yaw = self.carried.map_or(to.yaw, |(_, y)| y);
         let step = format!("move {}", self.name(part));
         for p in via {
             let tool = self.tool_for(part, &Pose { position: *p, yaw });
             self.push(StepKind::Via, tool, PathKind::Joint, format!("{step}: via"));
+            if let Some(s) = self.steps.last_mut() {
+                s.blend = blend;
+            }
         }
         let tool = self.tool_for(part, to);
         let path = if linear { LINE } else { PathKind::Joint };

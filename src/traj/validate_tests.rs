@@ -285,7 +285,7 @@ fn the_samples_end_at_the_refusal_and_nothing_collects_them() {
     assert!(items[50].is_err());
     assert!(trajectory.sample(100.0).is_err());
     assert!(crate::emit::trajectory::csv(&trajectory, 100.0, false).is_err());
-    assert!(crate::emit::trajectory::ros(&trajectory, 100.0).is_err());
+    assert!(crate::emit::trajectory::ros(&trajectory, 100.0, &[]).is_err());
     assert!(crate::emit::render::joints_svg(&trajectory).is_err());
 }
 

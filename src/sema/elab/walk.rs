@@ -16,6 +16,7 @@ pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
                 }
             }
             Item::Program(p) => {
+                p.blend.iter_mut().for_each(&mut *f);
                 for op in p.tasks.iter_mut().flat_map(|t| &mut t.ops) {
                     match &mut op.kind {
                         OpKind::Pick {
@@ -27,10 +28,16 @@ pub(super) fn quantities(file: &mut File, f: &mut dyn FnMut(&mut Quantity)) {
                             .into_iter()
                             .flatten()
                             .for_each(&mut *f),
-                        OpKind::Move { via, to, speed, .. } => {
+                        OpKind::Move {
+                            via,
+                            to,
+                            blend,
+                            speed,
+                            ..
+                        } => {
                             via.iter_mut().for_each(|p| point3(p, f));
                             pose(to, f);
-                            speed.iter_mut().for_each(&mut *f);
+                            [blend, speed].into_iter().flatten().for_each(&mut *f);
                         }
                         OpKind::Rotate { angle, speed, .. } => {
                             f(angle);

@@ -779,6 +779,12 @@ impl<'w, 'a> Checker<'w, 'a> {
                 })
                 .collect(),
             Motion::Joint { profiles } => profiles.iter().map(|p| p.peak_speed()).collect(),
+            Motion::Path { timed, start } => timed
+                .peak_speeds(*start, start + segment.duration)
+                .iter()
+                .zip(joints)
+                .map(|(v, j)| v.min(j.vmax))
+                .collect(),
             // Along a line: the steepest rate of each joint between the
             // line's nodes (at most 1 mm apart), with half again for what
             // lies between them, times the line's top speed; never above
@@ -786,7 +792,7 @@ impl<'w, 'a> Checker<'w, 'a> {
             Motion::Linear(line) => {
                 let n = line.nodes.len().saturating_sub(1).max(1);
                 let du = line.length() / n as f64;
-                let top = line.profile.peak_speed();
+                let top = line.timing.peak_speed();
                 (0..joints.len())
                     .map(|k| {
                         let rate = line
