@@ -11,6 +11,11 @@
 //! Then the collision pass alone on the examples, and a lowering whose
 //! joint move is planned around a wall.
 //!
+//! Then the time-optimal parameterisation of one path (the cylindrical
+//! robot's straight line 40 mm from its axis, 600 mm long) on grids of 100
+//! and 1 000 intervals: TOPP-RA alone, and with the dense check of every
+//! limit that the compiler runs before it takes a timing.
+//!
 //! Run with `cargo bench --bench traj`.
 
 use asmc::diagnostics::SourceFile;
@@ -74,9 +79,78 @@ fn main() {
             trajectory.duration()
         );
     }
+    parameterisation();
     collisions();
     inverse_kinematics(&mut next);
     closed_forms(&mut next);
+}
+
+/// TOPP-RA on grids of 100 and 1 000 intervals (the best of 20 runs).
+fn parameterisation() {
+    use asmc::traj::timing::{self, Shape, Side};
+    use asmc::traj::topp::{GridPoint, Law};
+    // θ1, a2, d3, roll along the line x = 40 mm, y from −300 to 300 mm.
+    let q = |s: f64| {
+        let y = s - 0.3;
+        let theta = y.atan2(0.04);
+        vec![theta, (0.04f64 * 0.04 + y * y).sqrt(), 0.5, -theta]
+    };
+    let deg = std::f64::consts::PI / 180.0;
+    let limits = [
+        Limits {
+            v: 90.0 * deg,
+            a: 180.0 * deg,
+            j: None,
+        },
+        Limits {
+            v: 0.4,
+            a: 0.8,
+            j: None,
+        },
+        Limits {
+            v: 0.3,
+            a: 0.6,
+            j: None,
+        },
+        Limits {
+            v: 180.0 * deg,
+            a: 360.0 * deg,
+            j: None,
+        },
+    ];
+    for n in [100usize, 1000] {
+        let nodes: Vec<Vec<f64>> = (0..=2000).map(|i| q(0.6 * i as f64 / 2000.0)).collect();
+        let shape = timing::Nodes::new(&nodes, 0.6);
+        let points = timing::even(0.6, n);
+        let grid: Vec<GridPoint> = points
+            .iter()
+            .map(|&s| {
+                let d = shape.derivatives(s, Side::Right);
+                GridPoint::smooth(s, d.d1, d.d2)
+            })
+            .collect();
+        let best = |f: &mut dyn FnMut() -> f64| {
+            let mut fastest = f64::INFINITY;
+            let mut value = 0.0;
+            for _ in 0..20 {
+                let t = Instant::now();
+                value = f();
+                fastest = fastest.min(t.elapsed().as_secs_f64());
+            }
+            (fastest, value)
+        };
+        let (bare, duration) = best(&mut || Law::new(&grid, &limits).expect("a law").duration());
+        let (checked, _) = best(&mut || {
+            timing::fastest(&shape, &points, &limits)
+                .expect("a timing")
+                .duration()
+        });
+        println!(
+            "TOPP-RA, {n} intervals: {:.1} µs alone, {:.1} µs with the check (the line in {duration:.4} s)",
+            bare * 1e6,
+            checked * 1e6
+        );
+    }
 }
 
 /// The collision pass alone, over every segment of each example (the best

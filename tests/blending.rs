@@ -181,3 +181,21 @@ fn the_collision_checks_see_the_rounded_corner() {
     let text = format!("{collision} {:?}", collision.help().map(|h| h.to_string()));
     assert!(text.contains("Block") && text.contains("blend"), "{text}");
 }
+
+/// The shipped pendulum taught through two vias a move: rounded within
+/// 20 mm, the cycle is 77.273 s; stopping at every via (`blend 0 mm`),
+/// 83.383 s. Every sample of both within the limits at 1 kHz.
+#[test]
+fn the_pendulum_through_vias_is_six_seconds_faster_blended() {
+    let path = format!("{}/examples/pendulum-vias.asm", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).expect("readable");
+    let blended = trajectory(&SourceFile::new("examples/pendulum-vias.asm", text.clone()));
+    let stopping = trajectory(&SourceFile::new(
+        "examples/pendulum-vias.asm",
+        text.replace("blend 20 mm {", "blend 0 mm {"),
+    ));
+    assert_eq!(format!("{:.3}", blended.duration()), "77.273");
+    assert_eq!(format!("{:.3}", stopping.duration()), "83.383");
+    blended.validate(1000.0).expect("within the limits");
+    stopping.validate(1000.0).expect("within the limits");
+}

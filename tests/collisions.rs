@@ -59,6 +59,10 @@ fn a_move_through_a_wall_is_planned_over_it_and_clear_at_1_khz() {
     );
     assert_eq!(d.waypoints.len(), 3);
     assert!(d.duration > d.default_duration);
+    // Its corner rounded and the whole path timed as one: 1.973 s, where
+    // stopping at the waypoint took 2.461 s (the collided default, 1.968 s).
+    assert!(d.rounded);
+    assert!(d.duration < 2.0, "{} s", d.duration);
     // The path in the trajectory is the planned one, and it is clear at
     // every millisecond, within every joint's limits.
     let segment = c
@@ -67,7 +71,7 @@ fn a_move_through_a_wall_is_planned_over_it_and_clear_at_1_khz() {
         .iter()
         .find(|s| s.step == d.step)
         .expect("the step moves");
-    assert!(matches!(segment.motion, asmc::traj::Motion::Planned(_)));
+    assert!(matches!(segment.motion, asmc::traj::Motion::Path { .. }));
     assert_eq!(
         collide::first_touch_sampled(&model, &scene, &c.trajectory, 1000.0),
         None

@@ -14,8 +14,11 @@ fn mm(metres: f64) -> String {
     base::mm(metres, 3)
 }
 
-fn path_text(path: PathKind) -> String {
-    match path {
+fn path_text(step: &Step) -> String {
+    if step.blend > 0.0 {
+        return format!("joint, blend {} mm", mm(step.blend));
+    }
+    match step.path {
         PathKind::Joint => "joint".into(),
         PathKind::Linear { scale: 1.0 } => "line".into(),
         PathKind::Linear { scale } => format!("line ×{}", number(scale)),
@@ -66,7 +69,7 @@ pub fn text(model: &Model, steps: &[Step], source: &SourceFile) -> String {
     let label_width = steps.iter().map(|s| s.label.len()).max().unwrap_or(0);
     let path_width = steps
         .iter()
-        .map(|s| path_text(s.path).chars().count())
+        .map(|s| path_text(s).chars().count())
         .max()
         .unwrap_or(0);
     let target_width = targets.iter().map(|t| t.chars().count()).max().unwrap_or(0);
@@ -91,7 +94,7 @@ pub fn text(model: &Model, steps: &[Step], source: &SourceFile) -> String {
             (None, Some(p)) => format!("carrying {}", model.part(p).name),
             (None, None) => String::new(),
         };
-        let path = path_text(step.path);
+        let path = path_text(step);
         let row = format!(
             "{:>index_width$}  line {line:<4} {:<label_width$}  {}  {}  {what}",
             i + 1,
@@ -127,6 +130,10 @@ struct JsonStep<'a> {
     target: JsonPose,
     carried: Option<&'a str>,
     gripper: Option<JsonGripper<'a>>,
+    /// The radius the tool rounds the step's end within, m (a via point's
+    /// `blend`; absent where it stops there).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    blend: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -191,6 +198,7 @@ pub fn json(model: &Model, steps: &[Step], source: &SourceFile) -> String {
                         part: &model.part(p).name,
                     },
                 }),
+                blend: (s.blend > 0.0).then_some(s.blend),
             }
         })
         .collect();

@@ -48,7 +48,14 @@ pub struct Detour {
     /// The time the step takes now, and took on its default path, s.
     pub duration: f64,
     pub default_duration: f64,
+    /// Whether its corners are rounded (false: it stops at each waypoint,
+    /// where the rounded path met something).
+    pub rounded: bool,
 }
+
+/// How much of each leg of a planned path its corners are rounded over (of
+/// the shorter leg at the corner, joint space).
+pub const DETOUR_ROUNDING: f64 = 0.25;
 
 /// The longest cycle compiled, seconds (24 h).
 pub const MAX_CYCLE: f64 = 86_400.0;
@@ -356,13 +363,32 @@ impl<'a> Lowering<'a> {
             };
             let step = &trajectory.steps[hit.step];
             let index = trajectory.segments.iter().position(|s| s.step == hit.step);
+            let detoured = detours.iter().position(|d| d.step == hit.step);
+            // A planned path whose rounded corners meet something keeps
+            // them sharp, stopping at each waypoint as it was planned.
+            if let (Some(k), Some(i)) = (detoured, index)
+                && detours[k].rounded
+            {
+                let limits = joint_limits(&model.robot, step.speed);
+                let legs: Vec<Leg> = detours[k]
+                    .waypoints
+                    .windows(2)
+                    .map(|w| Leg::new(&w[0], &w[1], &limits))
+                    .collect();
+                let segment = &mut trajectory.segments[i];
+                segment.duration = legs.iter().map(|l| l.profile.duration()).sum();
+                segment.motion = Motion::Planned(legs);
+                detours[k].duration = segment.duration;
+                detours[k].rounded = false;
+                continue;
+            }
             // A stretch of a blended path does not start or end at rest: no
             // detour can replace it alone.
             let blended =
                 index.is_some_and(|i| matches!(trajectory.segments[i].motion, Motion::Path { .. }));
             let plannable = matches!(step.path, PathKind::Joint | PathKind::Home)
                 && !blended
-                && !detours.iter().any(|d| d.step == hit.step);
+                && detoured.is_none();
             let outcome = match index {
                 Some(i) if plannable => Some(
                     self.world
@@ -373,21 +399,25 @@ impl<'a> Lowering<'a> {
             };
             match outcome {
                 Some(Ok((i, waypoints))) => {
+                    // The planned path's corners rounded, the whole path
+                    // timed as one: checked again like any other motion.
                     let limits = joint_limits(&model.robot, step.speed);
-                    let legs: Vec<Leg> = waypoints
-                        .windows(2)
-                        .map(|w| Leg::new(&w[0], &w[1], &limits))
-                        .collect();
+                    let timed =
+                        TimedPath::new(JointPath::rounded(&waypoints, DETOUR_ROUNDING), &limits);
                     let segment = &mut trajectory.segments[i];
                     let default_duration = segment.duration;
-                    segment.duration = legs.iter().map(|l| l.profile.duration()).sum();
-                    segment.motion = Motion::Planned(legs);
+                    segment.duration = timed.duration();
+                    segment.motion = Motion::Path {
+                        timed: std::sync::Arc::new(timed),
+                        start: 0.0,
+                    };
                     detours.push(Detour {
                         step: hit.step,
                         duration: segment.duration,
                         default_duration,
                         hit,
                         waypoints,
+                        rounded: true,
                     });
                 }
                 found => {

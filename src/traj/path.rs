@@ -131,6 +131,18 @@ impl JointPath {
         }
     }
 
+    /// The path through `points`, each corner cut `fraction` (at most ½)
+    /// of the shorter leg at it.
+    pub fn rounded(points: &[Vec<f64>], fraction: f64) -> JointPath {
+        let deltas: Vec<f64> = points
+            .windows(3)
+            .map(|w| {
+                fraction.clamp(0.0, 0.5) * norm(&sub(&w[1], &w[0])).min(norm(&sub(&w[2], &w[1])))
+            })
+            .collect();
+        JointPath::new(points, &deltas)
+    }
+
     /// The path's length in joint space.
     pub fn length(&self) -> f64 {
         self.starts.last().copied().unwrap_or(0.0)
