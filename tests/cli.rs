@@ -853,3 +853,71 @@ fn check_json_points_into_the_included_file() {
     let [start, end] = [0, 1].map(|i| d["span"][i].as_u64().expect("offset") as usize);
     assert_eq!(&text[start..end], "pich");
 }
+
+/// `compile --format json`: the cycle report on standard output (the
+/// trajectory into `-o`), its tasks and activities adding up to the cycle;
+/// a compiler error as the JSON diagnostics; without `-o`, a usage error.
+#[test]
+fn compile_reports_the_cycle_as_json() {
+    let dir = tempfile::tempdir().expect("a scratch directory");
+    let out = dir.path().join("sample4.csv");
+    let o = out.to_str().expect("UTF-8");
+    let run = asmc(
+        &[
+            "compile",
+            "examples/sample4.asm",
+            "-o",
+            o,
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(run.status.code(), Some(0));
+    let report: serde_json::Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    assert_eq!(report["program"], "Sample");
+    assert_eq!(report["samples"], 3040);
+    let tasks = report["tasks"].as_array().expect("tasks");
+    let labels: Vec<&str> = tasks
+        .iter()
+        .map(|t| t["task"].as_str().unwrap_or(""))
+        .collect();
+    assert_eq!(labels, ["AT1", "AT2", "AT3", "AT4", "home"]);
+    let cycle = report["cycle"].as_f64().expect("a cycle");
+    let sum: f64 = tasks
+        .iter()
+        .map(|t| t["seconds"].as_f64().unwrap_or(0.0))
+        .sum();
+    assert!((sum - cycle).abs() < 1e-9);
+    let activities: f64 = report["activities"]
+        .as_object()
+        .expect("activities")
+        .values()
+        .map(|v| v.as_f64().unwrap_or(0.0))
+        .sum();
+    assert!((activities - cycle).abs() < 1e-9);
+    // Four grasps and four releases of 0.2 s.
+    assert!((report["activities"]["gripper"].as_f64().unwrap_or(0.0) - 1.6).abs() < 1e-9);
+    assert!(out.exists());
+
+    let bad = asmc(
+        &[
+            "compile",
+            "tests/ui/kin/beyond_reach.asm",
+            "-o",
+            o,
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(bad.status.code(), Some(1));
+    let diagnostics: serde_json::Value = serde_json::from_slice(&bad.stdout).expect("JSON");
+    assert_eq!(diagnostics[0]["code"], "asmc::E0302");
+
+    let usage = asmc(
+        &["compile", "examples/sample4.asm", "--format", "json"],
+        None,
+    );
+    assert_eq!(usage.status.code(), Some(2));
+}

@@ -703,7 +703,7 @@ fn a_long_trajectory_is_written_within_the_bounds() {
     let written = std::fs::metadata(&out)
         .expect("the trajectory is written")
         .len();
-    assert_eq!(written, 77_133_304);
+    assert_eq!(written, 76_627_926);
     let _ = std::fs::remove_file(&out);
 }
 

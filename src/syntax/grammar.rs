@@ -42,3 +42,34 @@ pub(crate) fn is_trivia(rule: Rule) -> bool {
 pub(crate) fn is_keyword(word: &str) -> bool {
     AsmParser::parse(Rule::keyword, word).is_ok_and(|pairs| pairs.as_str() == word)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// docs/language.md §10 lists exactly the grammar's keywords: one `kw_`
+    /// rule each, every listed word reserved.
+    #[test]
+    fn the_documented_keywords_are_the_grammars() {
+        let docs = include_str!("../../docs/language.md");
+        let section = &docs[docs.find("## 10. Keywords").expect("section 10")..];
+        let block = section.split("```text").nth(1).expect("the list");
+        let listed: std::collections::BTreeSet<&str> = block
+            .split("```")
+            .next()
+            .expect("closed")
+            .split_whitespace()
+            .collect();
+        let rules: std::collections::BTreeSet<String> = Rule::all_rules()
+            .iter()
+            .filter_map(|r| format!("{r:?}").strip_prefix("kw_").map(str::to_string))
+            .collect();
+        let listed_owned: std::collections::BTreeSet<String> =
+            listed.iter().map(|w| w.to_string()).collect();
+        assert_eq!(listed_owned, rules);
+        let free: Vec<&&str> = listed.iter().filter(|w| !is_keyword(w)).collect();
+        assert!(free.is_empty(), "not reserved: {free:?}");
+        let count = format!("These {} words are reserved", listed.len());
+        assert!(section.contains(&count), "{count}");
+    }
+}
