@@ -1,5 +1,5 @@
 //! The timing of a geometric path: time-optimal along it under the joints'
-//! limits ([`topp`]), jerk-limited by a moving average when the joints have a
+//! limits ([`super::topp`]), jerk-limited by a moving average when the joints have a
 //! `jmax`, checked densely before it is taken, and the old bound of the whole
 //! path by its worst point ([`Profile`]) where neither can be had.
 
