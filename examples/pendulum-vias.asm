@@ -3,15 +3,9 @@
 // (in angle and reach about the robot's axis), 150 mm over the table.
 // `blend 20 mm` on the program rounds every via point within 20 mm instead of
 // stopping there (docs/compiling.md, section 5.6).
-// The pendulum assembly task of the thesis (section 6.2.3, Figure 6.9), reduced
-// from the Cranfield Assembly Benchmark to nine parts, laid flat on the table.
-//
-// Splate1 is the base plate: four spacers and the shaft stand in its holes.
-// Spiece is the separator piece: the top pins of Spacer1 and Spacer2 enter its
-// two holes. The Lever turns on the shaft's top pin. Splate2, the top plate,
-// rests on the shoulders of Spacer3 and Spacer4 (their pins enter its holes)
-// and, through a pocket milled in its underside, on Spiece.
 units mm deg
+
+include "cells/cranfield.asm"
 
 solid SpacerHole = cylinder(r: 4.1, h: 10)
 // A pin, a shoulder, a pin: 56 long, the shoulder 16 across.
@@ -29,17 +23,8 @@ part Lever = box(75, 20, 10) - SpacerHole @ translate(15, 10, 0)
 // The pocket is blind (10 of 20 deep), so it does not show in the footprint.
 part Splate2 = box(200, 120, 20) - box(40, 120, 10) - cylinder(r: 4.1, h: 20) @ translate(180, 20, 0) - cylinder(r: 4.1, h: 20) @ translate(180, 100, 0)
 
+// The Cranfield cell (table, robot, gripper, home), continued with this program's stocks.
 workcell Cranfield {
-  table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)
-  robot Arm cylindrical {
-    d1 600
-    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2
-    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2
-    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2
-    // A wrist roll, so that the program can turn the Lever.
-    joint roll revolute z range -180..180 deg vmax 180 deg/s amax 360 deg/s2
-  }
-  gripper Grip opening 0..130 actuation 0.2 s
   stock Splate1 at (-450, 200, 0)
   stock Splate2 at (-450, 350, 0)
   stock Spacer1 at (-200, 220, 0)
@@ -49,7 +34,6 @@ workcell Cranfield {
   stock Shaft at (-200, 270, 0)
   stock Spiece at (-220, 350, 0)
   stock Lever at (-120, 350, 0) yaw 90 deg
-  home theta1 0, a2 300, d3 0, roll 0
 }
 
 program Pendulum on Cranfield blend 20 mm {

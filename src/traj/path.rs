@@ -430,17 +430,4 @@ impl TimedPath {
         }
         out
     }
-
-    /// The timing method of the stretches (the slowest if they differ).
-    pub fn method(&self) -> &'static str {
-        self.stretches
-            .iter()
-            .map(|(_, _, t)| t.method())
-            .min_by_key(|m| match *m {
-                "profile" => 0,
-                "topp-ra+fir" => 1,
-                _ => 2,
-            })
-            .unwrap_or("topp-ra")
-    }
 }

@@ -45,7 +45,7 @@ impl Timing {
         }
     }
 
-    /// The method's name, as `--emit steps` and the cycle report show it.
+    /// The method's name: `profile`, `topp-ra` or `topp-ra+fir`.
     pub fn method(&self) -> &'static str {
         match self {
             Timing::Profile(_) => "profile",

@@ -199,8 +199,6 @@ impl Law {
             }
             k[i] = controllable(&halves, delta, k[i + 1]);
         }
-        // The start is at rest: the set of its first point is what matters.
-        k[0] = 0.0;
         // Forward: the largest acceleration that stays controllable.
         let mut x = vec![0.0; n];
         let mut u = vec![0.0; n - 1];
@@ -214,6 +212,7 @@ impl Law {
             u[i] = (next - x[i]) / (2.0 * delta);
             x[i + 1] = next;
         }
+        // K_N = {0}: the forward pass ends at rest (this only removes rounding).
         x[n - 1] = 0.0;
         u[n - 2] = -x[n - 2] / (2.0 * (grid[n - 1].s - grid[n - 2].s));
         let s: Vec<f64> = grid.iter().map(|g| g.s).collect();
@@ -236,16 +235,6 @@ impl Law {
 
     pub fn duration(&self) -> f64 {
         self.t.last().copied().unwrap_or(0.0)
-    }
-
-    /// The length of the path.
-    pub fn length(&self) -> f64 {
-        self.s.last().copied().unwrap_or(0.0) - self.s.first().copied().unwrap_or(0.0)
-    }
-
-    /// The number of grid points.
-    pub fn points(&self) -> usize {
-        self.s.len()
     }
 
     /// The interval that time `t` falls in, and the time into it.
@@ -296,11 +285,6 @@ impl Law {
     /// The largest |s̈|.
     pub fn peak_acceleration(&self) -> f64 {
         self.u.iter().fold(0.0f64, |m, &u| m.max(u.abs()))
-    }
-
-    /// The path speed at each grid point (for the tests and the pictures).
-    pub fn speeds(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        self.s.iter().zip(&self.x).map(|(&s, &x)| (s, x.sqrt()))
     }
 }
 
