@@ -133,7 +133,7 @@ pub fn fastest(shape: &dyn Shape, points: &[f64], limits: &[Limits]) -> Option<T
 /// within its share of what the joints allow where the path is at t and at
 /// t − τ (each joint's jerk limit over its |q′| there), found by iterating
 /// τ ← max over t of |s̈(t) − s̈(t − τ)| / (the allowed jerk), from the
-/// largest jump of s̈ between two grid intervals.
+/// largest change of s̈ between two of 2 001 instants along the law.
 fn window(shape: &dyn Shape, limits: &[Limits], law: &Law) -> f64 {
     let allowed = |s: f64| {
         let d = shape.derivatives(s, Side::Right);
@@ -159,7 +159,8 @@ fn window(shape: &dyn Shape, limits: &[Limits], law: &Law) -> f64 {
     }
     for _ in 0..8 {
         let mut need = 1e-3f64;
-        for &t in times.iter().chain([total + tau].iter()) {
+        // t over the whole smoothed motion, [0, T + τ].
+        for t in times.iter().copied().chain(times.iter().map(|t| t + tau)) {
             let (s1, _, u1) = law.at(t);
             let (s0, _, u0) = law.at(t - tau);
             need = need.max((u1 - u0).abs() / allowed(s1).min(allowed(s0)));
