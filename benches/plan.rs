@@ -10,6 +10,10 @@
 //!   baseline finishes in seconds. Grid counts are checked against the
 //!   hook length formula.
 //!
+//! - The geometric pair tests of the planner on grids of towers (1 000 and
+//!   10 000 parts): the thesis' footprint rule against the blocking rule,
+//!   which sweeps every side insertion along its direction across its row.
+//!
 //! Run with `cargo bench --bench plan`.
 
 use asmc::plan::Poset;
@@ -66,7 +70,85 @@ fn memo_count(
     total
 }
 
+/// A `g` × `g` grid of towers 100 mm apart, each a base and a top on it; the
+/// top of every other tower is pushed in along −x, so that its sweep crosses
+/// the rest of its row, where every top taught after it must come after it.
+fn towers(g: usize) -> String {
+    let side = 200 * g + 400;
+    let mut text =
+        String::from("units mm deg\n\nsolid Base = box(60, 60, 20)\nsolid Top = box(40, 40, 20)\n");
+    let mut parts = String::new();
+    let mut stocks = String::new();
+    let mut tasks = String::new();
+    for r in 0..g {
+        for c in 0..g {
+            let (x, y) = (100 * c, 100 * r);
+            let k = r * g + c;
+            parts.push_str(&format!("part B{k} = Base\npart T{k} = Top\n"));
+            for (name, dx) in [("B", 0), ("T", 100 * g + 200)] {
+                stocks.push_str(&format!("  stock {name}{k} at ({}, {y}, 0)\n", x + dx));
+            }
+            let along = if k % 2 == 1 { " along -x" } else { "" };
+            tasks.push_str(&format!(
+                "  P{k} {{\n    pick B{k}\n    place B{k} on Table at ({x}, {y}, 0)\n  }}\n  Q{k} {{\n    pick T{k}\n    place T{k} on B{k} at ({}, {}, 20){along}\n  }}\n",
+                x + 10,
+                y + 10
+            ));
+        }
+    }
+    text.push_str(&parts);
+    text.push_str(&format!(
+        "\nworkcell Cell {{\n  table Table = box({side}, {side}, 20) @ translate(-100, -100, -20)\n  robot Arm cylindrical {{\n    d1 600\n    joint theta1 revolute z range -170..170 deg vmax 90 deg/s amax 180 deg/s2\n    joint a2 prismatic x range 100..700 vmax 400 mm/s amax 800 mm/s2\n    joint d3 prismatic -z range 0..600 vmax 300 mm/s amax 600 mm/s2\n  }}\n  gripper Grip opening 0..130 actuation 0.2 s\n{stocks}}}\n\nprogram Towers on Cell {{\n{tasks}}}\n"
+    ));
+    text
+}
+
+/// The planner's pair tests (IM and CM, no counting) under both rules, side
+/// by side (the best of 3).
+fn blocking() {
+    use asmc::plan::{Rule, matrices_by};
+    for g in [22usize, 71] {
+        let text = towers(g);
+        let checked = asmc::check(&asmc::diagnostics::SourceFile::new("towers.asm", text));
+        assert!(
+            checked.diagnostics.is_empty(),
+            "{} diagnostics: {}",
+            checked.diagnostics.len(),
+            checked
+                .diagnostics
+                .first()
+                .map(|d| d.to_string())
+                .unwrap_or_default()
+        );
+        let (model, scene) = (
+            checked.model.expect("a model"),
+            checked.scene.expect("a scene"),
+        );
+        let mut line = format!("{} parts:", model.parts.len());
+        for rule in [Rule::Footprints, Rule::Blocking] {
+            let mut best = f64::INFINITY;
+            let mut constraints = 0;
+            let before = scene.exact_tests();
+            for _ in 0..3 {
+                let t = Instant::now();
+                let m = matrices_by(&model, &scene, rule)
+                    .map_err(|e| e.len())
+                    .expect("related");
+                best = best.min(t.elapsed().as_secs_f64());
+                constraints = m.direct_constraints().len();
+            }
+            let exact = (scene.exact_tests() - before) / 3;
+            line.push_str(&format!(
+                " {rule:?} {:.1} ms ({exact} exact tests, {constraints} constraints);",
+                best * 1e3
+            ));
+        }
+        println!("{}", line.trim_end_matches(';'));
+    }
+}
+
 fn main() {
+    blocking();
     let esc12 = sop("ESC12");
     let t = Instant::now();
     let walked = Extensions::<u128>::new(&esc12.poset).count_remaining();

@@ -22,7 +22,7 @@ pub use region::Region;
 pub use stack::Stack;
 
 use crate::base;
-use crate::sema::model::{Model, PartId, Pose, Support};
+use crate::sema::model::{Axis, Model, PartId, Pose, Support};
 use crate::syntax::Span;
 use stack::Aabb;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -137,6 +137,68 @@ impl Scene {
         query::footprints_overlap(&self.footprints[i.0], &self.footprints[j.0])
     }
 
+    /// The planner's pair test by blocking: is either part, in its final
+    /// pose, in the way of the other's insertion (`along_i`, `along_j`), the
+    /// inserted part swept from beyond the assembly along its direction to its
+    /// pose ([`query::blocks_insertion`])? Exact only where a part's swept box
+    /// overlaps the other's box.
+    pub fn blocking(&self, i: PartId, along_i: Axis, j: PartId, along_j: Axis) -> bool {
+        let (Some(a), Some(b)) = (self.bounds[i.0], self.bounds[j.0]) else {
+            return false;
+        };
+        let meets = |swept: Aabb, other: Aabb| {
+            (0..3).all(|k| swept.min[k] < other.max[k] && other.min[k] < swept.max[k])
+        };
+        let (a_in_b, b_in_a) = (
+            meets(sweep_box(a, along_i), b),
+            meets(sweep_box(b, along_j), a),
+        );
+        if !a_in_b && !b_in_a {
+            return false;
+        }
+        self.exact_tests.fetch_add(1, Ordering::Relaxed);
+        (a_in_b && query::blocks_insertion(&self.parts[j.0], &self.parts[i.0], along_i))
+            || (b_in_a && query::blocks_insertion(&self.parts[i.0], &self.parts[j.0], along_j))
+    }
+
+    /// The parts' boxes in a grid for the blocking rule's row queries: each
+    /// part's footprint box grown, for a side insertion, back along its
+    /// direction to the edge of everything (a part pushed in along +x may
+    /// meet anything on its −x side).
+    pub fn insertion_grid(&self, along: &[Axis]) -> broad::Grid {
+        let all = self
+            .bounds
+            .iter()
+            .flatten()
+            .fold(None, |acc: Option<Aabb>, b| {
+                Some(acc.map_or(*b, |a| Aabb {
+                    min: [0, 1, 2].map(|k| a.min[k].min(b.min[k])),
+                    max: [0, 1, 2].map(|k| a.max[k].max(b.max[k])),
+                }))
+            });
+        let rects: Vec<region::Rect> = self
+            .bounds
+            .iter()
+            .zip(along)
+            .map(|(b, d)| match (b, all) {
+                (Some(b), Some(all)) => {
+                    let mut grown = *b;
+                    let k = d.dim.index();
+                    if k < 2 {
+                        if d.negative {
+                            grown.max[k] = all.max[k] + 1.0;
+                        } else {
+                            grown.min[k] = all.min[k] - 1.0;
+                        }
+                    }
+                    grown.footprint()
+                }
+                _ => EMPTY_RECT,
+            })
+            .collect();
+        broad::Grid::new(&rects)
+    }
+
     /// The footprint boxes of the parts, in the taught order (an empty part's
     /// overlaps nothing).
     fn footprint_boxes(&self) -> Vec<region::Rect> {
@@ -165,6 +227,19 @@ impl Scene {
     pub fn exact_tests(&self) -> usize {
         self.exact_tests.load(Ordering::Relaxed)
     }
+}
+
+/// The box a part's insertion sweeps: its box grown back along `along` (the
+/// side it comes from) without end.
+fn sweep_box(b: Aabb, along: Axis) -> Aabb {
+    let mut out = b;
+    let k = along.dim.index();
+    if along.negative {
+        out.max[k] = f64::INFINITY;
+    } else {
+        out.min[k] = f64::NEG_INFINITY;
+    }
+    out
 }
 
 const EMPTY_RECT: region::Rect = region::Rect {

@@ -81,23 +81,58 @@ pub fn blocks_insertion(placed: &Stack, inserted: &Stack, motion: Axis) -> bool 
             placed.slabs.iter().any(|p| {
                 inserted.slabs.iter().any(|s| {
                     let dz = p.z1.min(s.z1) - p.z0.max(s.z0);
-                    dz > Z_TOLERANCE && p.region.overlaps(&swept(&s.region, back))
+                    dz > Z_TOLERANCE && swept_overlaps(&p.region, &s.region, back)
                 })
             })
         }
     }
 }
 
-/// The region covered by `region` moving by `offset` (a Minkowski sum with a segment).
-fn swept(region: &Region, offset: [f64; 2]) -> Region {
-    region.triangles().iter().fold(region.clone(), |acc, t| {
+/// How deep two convex polygons must overlap, m, to share area.
+const DEPTH_TOLERANCE: f64 = 1e-9;
+
+/// Whether `moving`, swept by `offset` (the Minkowski sum with a segment),
+/// shares area with `placed`: each of its triangles swept is the convex hull
+/// of the triangle and its translate, tested against each triangle of
+/// `placed` by separating axes (no Boolean operation on polygons).
+fn swept_overlaps(placed: &Region, moving: &Region, offset: [f64; 2]) -> bool {
+    let fixed = placed.triangles();
+    moving.triangles().iter().any(|t| {
         let mut points: Vec<[f64; 2]> = t.to_vec();
         points.extend(t.iter().map(|p| [p[0] + offset[0], p[1] + offset[1]]));
-        acc.union(&Region::polygon(&convex_hull(points)))
+        let hull = convex_hull(points);
+        fixed.iter().any(|f| convex_overlap(&hull, f))
     })
 }
 
-/// Convex hull (counter-clockwise) by Andrew's monotone chain.
+/// Whether two convex polygons (vertices in order) overlap deeper than
+/// [`DEPTH_TOLERANCE`] along every axis normal to an edge of either.
+fn convex_overlap(a: &[[f64; 2]], b: &[[f64; 2]]) -> bool {
+    if a.len() < 3 || b.len() < 3 {
+        return false;
+    }
+    let separated = |poly: &[[f64; 2]]| {
+        (0..poly.len()).any(|i| {
+            let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+            let n = [q[1] - p[1], p[0] - q[0]];
+            let len = n[0].hypot(n[1]);
+            if len == 0.0 {
+                return false;
+            }
+            let project = |v: &[[f64; 2]]| {
+                v.iter()
+                    .map(|c| (c[0] * n[0] + c[1] * n[1]) / len)
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), d| {
+                        (lo.min(d), hi.max(d))
+                    })
+            };
+            let ((a0, a1), (b0, b1)) = (project(a), project(b));
+            a1.min(b1) - a0.max(b0) <= DEPTH_TOLERANCE
+        })
+    };
+    !separated(a) && !separated(b)
+}
+
 fn convex_hull(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     points.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     points.dedup();

@@ -89,52 +89,34 @@ impl Plan {
     }
 }
 
+/// Which pairs of parts the planner's geometric check relates (the cells of
+/// IM that read 1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// The thesis' rule (§5.2): their XY footprints overlap.
+    Footprints,
+    /// Either part, in its final pose, is in the way of the other's
+    /// insertion, swept along its insertion direction (`along`, straight down
+    /// by default) from beyond the assembly to its pose. For parts inserted
+    /// from above it is the footprint rule; for a side insertion it also
+    /// finds what stands beside the part in plan, in the way of the push.
+    Blocking,
+}
+
 /// Plan a checked program whose scene is built: the plan and its warnings.
+/// The pairs are related by [`Rule::Blocking`].
 pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<PlanError>> {
+    plan_by(model, scene, Rule::Blocking)
+}
+
+/// [`plan`] with the pairs related by `rule`.
+pub fn plan_by(
+    model: &Model,
+    scene: &Scene,
+    rule: Rule,
+) -> Result<(Plan, Vec<PlanError>), Vec<PlanError>> {
     let n = model.parts.len();
-    if n > MAX_PARTS {
-        return Err(vec![PlanError::TooManyParts {
-            parts: n,
-            limit: MAX_PARTS,
-            span: model.program.head,
-        }]);
-    }
-    // The thesis' IM has a table row of −1 (deduced) where several parts
-    // stand on the table (Fig. 5.3, 6.5) and −9 (never applies) where the
-    // assembly stands on one base part (Fig. 6.10).
-    let on_table = model
-        .program
-        .tasks
-        .iter()
-        .filter(|t| t.placement.supports.contains(&Support::Table))
-        .count();
-    // Only parts whose footprint boxes overlap can intersect: each row asks
-    // the grid for them in the taught order, jumping over the parts deduced.
-    let grid = scene.footprint_grid();
-    let mut row: Option<(usize, crate::geom::broad::RowCursor)> = None;
-    let next_candidate = |i: usize, from: usize| {
-        if row.as_ref().is_none_or(|(r, _)| *r != i) {
-            row = Some((i, grid.row(i)));
-        }
-        row.as_mut()
-            .and_then(|(_, cursor)| cursor.next_at_least(from))
-    };
-    let intersects = |i, j| scene.footprints_overlap(PartId(i), PartId(j));
-    let matrices = Matrices::deduce_among(
-        n,
-        on_table > 1,
-        next_candidate,
-        intersects,
-        matrices::STORE_LIMIT,
-    )
-    .map_err(|e| {
-        vec![PlanError::TooManyPrecedences {
-            entries: e.entries,
-            rows: e.rows,
-            limit: matrices::STORE_LIMIT,
-            span: model.program.head,
-        }]
-    })?;
+    let matrices = matrices_by(model, scene, rule)?;
     let constraints: Vec<(usize, usize)> = matrices
         .direct_constraints()
         .into_iter()
@@ -164,6 +146,69 @@ pub fn plan(model: &Model, scene: &Scene) -> Result<(Plan, Vec<PlanError>), Vec<
         counts,
     };
     Ok((plan, warnings))
+}
+
+/// IM and CM of a checked program (Algorithm 5.2), its pairs related by
+/// `rule`: the planner's geometric checks, without the plan built on them.
+pub fn matrices_by(model: &Model, scene: &Scene, rule: Rule) -> Result<Matrices, Vec<PlanError>> {
+    let n = model.parts.len();
+    if n > MAX_PARTS {
+        return Err(vec![PlanError::TooManyParts {
+            parts: n,
+            limit: MAX_PARTS,
+            span: model.program.head,
+        }]);
+    }
+    // The thesis' IM has a table row of −1 (deduced) where several parts
+    // stand on the table (Fig. 5.3, 6.5) and −9 (never applies) where the
+    // assembly stands on one base part (Fig. 6.10).
+    let on_table = model
+        .program
+        .tasks
+        .iter()
+        .filter(|t| t.placement.supports.contains(&Support::Table))
+        .count();
+    // Only parts whose boxes overlap can be related (under the blocking rule,
+    // a side insertion's box grown along the way it comes): each row asks the
+    // grid for them in the taught order, jumping over the parts deduced.
+    let along: Vec<crate::sema::model::Axis> = model
+        .program
+        .tasks
+        .iter()
+        .map(|t| t.placement.along)
+        .collect();
+    let grid = match rule {
+        Rule::Footprints => scene.footprint_grid(),
+        Rule::Blocking => scene.insertion_grid(&along),
+    };
+    let mut row: Option<(usize, crate::geom::broad::RowCursor)> = None;
+    let next_candidate = |i: usize, from: usize| {
+        if row.as_ref().is_none_or(|(r, _)| *r != i) {
+            row = Some((i, grid.row(i)));
+        }
+        row.as_mut()
+            .and_then(|(_, cursor)| cursor.next_at_least(from))
+    };
+    let intersects = |i: usize, j: usize| match rule {
+        Rule::Footprints => scene.footprints_overlap(PartId(i), PartId(j)),
+        Rule::Blocking => scene.blocking(PartId(i), along[i], PartId(j), along[j]),
+    };
+    let matrices = Matrices::deduce_among(
+        n,
+        on_table > 1,
+        next_candidate,
+        intersects,
+        matrices::STORE_LIMIT,
+    )
+    .map_err(|e| {
+        vec![PlanError::TooManyPrecedences {
+            entries: e.entries,
+            rows: e.rows,
+            limit: matrices::STORE_LIMIT,
+            span: model.program.head,
+        }]
+    })?;
+    Ok(matrices)
 }
 
 /// The place of part `i`: its span and insertion direction.
@@ -199,7 +244,13 @@ fn check_directions(
                 later: b.clone(),
                 span: span_j,
                 along: along_j.to_string(),
-                help: format!("teach `{b}` before `{a}`: the part below goes first"),
+                help: if along_j.dim == crate::syntax::ast::Dim::Z {
+                    format!("teach `{b}` before `{a}`: the part below goes first")
+                } else {
+                    format!(
+                        "teach `{b}` before `{a}`: a part pushed in along {along_j} goes before what stands in its way"
+                    )
+                },
             });
         }
     }
