@@ -33,8 +33,9 @@ pub struct JointPath {
     pieces: Vec<Piece>,
     /// The parameter where each piece starts, and where the last ends.
     starts: Vec<f64>,
-    /// The parameter at each waypoint after the first: the end of the path,
-    /// or the middle of the corner's blend.
+    /// The parameter at each of the points after the first: the end of the
+    /// path, or the middle of the corner's blend (a repeated point's, the
+    /// point it repeats).
     marks: Vec<f64>,
 }
 
@@ -60,10 +61,14 @@ impl JointPath {
     pub fn new(points: &[Vec<f64>], deltas: &[f64]) -> JointPath {
         let mut pts: Vec<&Vec<f64>> = Vec::new();
         let mut cuts: Vec<f64> = Vec::new();
+        // The kept point each of `points` is (a repeated one, the one before).
+        let mut kept: Vec<usize> = Vec::with_capacity(points.len());
         for (i, p) in points.iter().enumerate() {
             if pts.last().is_some_and(|q| norm(&sub(p, q)) < 1e-12) {
+                kept.push(pts.len() - 1);
                 continue;
             }
+            kept.push(pts.len());
             // The cut of the corner at this point (none at the ends).
             let cut = i.checked_sub(1).and_then(|j| deltas.get(j));
             cuts.push(cut.copied().unwrap_or(0.0));
@@ -124,6 +129,13 @@ impl JointPath {
                 marks.push(s);
             }
         }
+        // One mark per point after the first: a repeated point's is the one
+        // it repeats (0 for the start).
+        let marks = kept
+            .iter()
+            .skip(1)
+            .map(|&j| j.checked_sub(1).map_or(0.0, |m| marks[m]))
+            .collect();
         JointPath {
             pieces,
             starts,
@@ -148,8 +160,9 @@ impl JointPath {
         self.starts.last().copied().unwrap_or(0.0)
     }
 
-    /// The parameter at each waypoint after the first (the middle of its
-    /// blend at a rounded corner).
+    /// The parameter at each of the points after the first (the middle of
+    /// its blend at a rounded corner; a repeated point's, the point it
+    /// repeats), one per point given.
     pub fn marks(&self) -> &[f64] {
         &self.marks
     }
@@ -294,6 +307,13 @@ mod tests {
         for k in 0..2 {
             assert!(((b[k] - a[k]) / (2.0 * h) - d1[k]).abs() < 1e-6);
         }
+    }
+
+    #[test]
+    fn a_repeated_point_keeps_its_mark() {
+        let pts = vec![vec![0.0], vec![0.0], vec![1.0], vec![1.0], vec![3.0]];
+        let path = JointPath::new(&pts, &[0.0, 0.0, 0.0]);
+        assert_eq!(path.marks(), &[0.0, 1.0, 1.0, 3.0]);
     }
 
     #[test]
