@@ -67,10 +67,13 @@ pub enum Command {
     /// Compile a program to joint trajectories.
     ///
     /// Lowers every operation to Cartesian waypoints, solves the inverse
-    /// kinematics, times each segment rest to rest (all joints synchronized,
-    /// time-optimal under their limits) and samples the motion at `--rate`.
-    /// Writes CSV or ROS `trajectory_msgs/JointTrajectory` JSON, by the output's
-    /// extension; prints the cycle time of each task on standard error.
+    /// kinematics, times the motion as fast as the joints' limits allow (joint
+    /// moves synchronized rest to rest, straight lines and planned paths
+    /// time-optimal along the path, `blend` via points rounded without a
+    /// stop), checks it for collisions and samples it at `--rate`. Writes CSV,
+    /// or the ROS program (a `trajectory_msgs/JointTrajectory` and the
+    /// gripper's `control_msgs/GripperCommand` goals) as JSON, by the output's
+    /// extension; prints the cycle time of each task and what it is spent on.
     Compile {
         /// The `.asm` file, or `-` for standard input.
         file: String,
@@ -88,7 +91,9 @@ pub enum Command {
         /// it is computed from.
         #[arg(long, value_enum, default_value = "trajectory")]
         emit: Emit,
-        /// The form of `--emit steps`: a table for people, or JSON.
+        /// The form of the cycle report (and of `--emit steps`, and of the
+        /// diagnostics): a table for people, or JSON on standard output (a
+        /// trajectory then needs `-o`).
         #[arg(long, value_enum, default_value = "human")]
         format: Format,
     },
