@@ -311,6 +311,14 @@ pub(super) fn steps(path: &str, output: Option<&Path>, format: Format) -> ExitCo
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// CSV at 100 Hz, positions only.
+    const CSV: Output<'static> = Output {
+        rate: 100.0,
+        json: false,
+        derivatives: false,
+        parts: &[],
+    };
     use crate::traj::validate::tests::{jumping, sample4};
 
     fn status(code: ExitCode) -> String {
@@ -331,10 +339,9 @@ mod tests {
                 &trajectory,
                 Some(&out),
                 &Output {
-                    rate: 100.0,
                     json,
                     derivatives: true,
-                    parts: &[],
+                    ..CSV
                 },
             )
             .expect_err("refused");
@@ -344,18 +351,7 @@ mod tests {
         }
         let out = dir.path().join("old.csv");
         std::fs::write(&out, "the earlier output\n").expect("written");
-        let code = write_samples(
-            &file,
-            &trajectory,
-            Some(&out),
-            &Output {
-                rate: 100.0,
-                json: false,
-                derivatives: false,
-                parts: &[],
-            },
-        )
-        .expect_err("refused");
+        let code = write_samples(&file, &trajectory, Some(&out), &CSV).expect_err("refused");
         assert_eq!(status(code), status(ExitCode::from(1)));
         assert_eq!(
             std::fs::read_to_string(&out).expect("kept"),
@@ -363,18 +359,7 @@ mod tests {
         );
         assert_eq!(std::fs::read_dir(dir.path()).expect("listed").count(), 1);
         // Standard output: refused before the first byte.
-        let code = write_samples(
-            &file,
-            &trajectory,
-            None,
-            &Output {
-                rate: 100.0,
-                json: false,
-                derivatives: false,
-                parts: &[],
-            },
-        )
-        .expect_err("refused");
+        let code = write_samples(&file, &trajectory, None, &CSV).expect_err("refused");
         assert_eq!(status(code), status(ExitCode::from(1)));
     }
 
@@ -401,12 +386,7 @@ mod tests {
             &file,
             &trajectory,
             Some(&out),
-            &Output {
-                rate: 10.0,
-                json: false,
-                derivatives: false,
-                parts: &[],
-            },
+            &Output { rate: 10.0, ..CSV },
         )
         .expect("written");
         let csv = std::fs::read_to_string(&out).expect("written");
