@@ -166,16 +166,9 @@ impl Scene {
     /// direction to the edge of everything (a part pushed in along +x may
     /// meet anything on its −x side).
     pub fn insertion_grid(&self, along: &[Axis]) -> broad::Grid {
-        let all = self
-            .bounds
-            .iter()
-            .flatten()
-            .fold(None, |acc: Option<Aabb>, b| {
-                Some(acc.map_or(*b, |a| Aabb {
-                    min: [0, 1, 2].map(|k| a.min[k].min(b.min[k])),
-                    max: [0, 1, 2].map(|k| a.max[k].max(b.max[k])),
-                }))
-            });
+        let all = (self.bounds.iter().flatten()).fold(None, |acc: Option<Aabb>, b| {
+            Some(acc.map_or(*b, |a| a.union(b)))
+        });
         let rects: Vec<region::Rect> = self
             .bounds
             .iter()

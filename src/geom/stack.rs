@@ -33,6 +33,14 @@ pub struct Aabb {
 }
 
 impl Aabb {
+    /// The smallest box holding both.
+    pub fn union(&self, other: &Aabb) -> Aabb {
+        Aabb {
+            min: [0, 1, 2].map(|i| self.min[i].min(other.min[i])),
+            max: [0, 1, 2].map(|i| self.max[i].max(other.max[i])),
+        }
+    }
+
     pub fn footprint(&self) -> Rect {
         Rect {
             min: [self.min[0], self.min[1]],
@@ -191,13 +199,7 @@ impl Stack {
                 min: [r.min[0], r.min[1], s.z0],
                 max: [r.max[0], r.max[1], s.z1],
             };
-            out = Some(match out {
-                None => b,
-                Some(o) => Aabb {
-                    min: [0, 1, 2].map(|i| o.min[i].min(b.min[i])),
-                    max: [0, 1, 2].map(|i| o.max[i].max(b.max[i])),
-                },
-            });
+            out = Some(out.map_or(b, |o| o.union(&b)));
         }
         out
     }

@@ -14,7 +14,7 @@
 
 use super::collide::{self, Collision};
 use super::error::KinError;
-use super::path::{JointPath, TimedPath};
+use super::path::{JointPath, TimedPath, distance};
 use super::profile::Limits;
 use super::rrt::NoPath;
 use super::solve::{self, Solution};
@@ -620,14 +620,7 @@ fn blend(
 /// either leg, whose blend passes that check at 17 points along it.
 fn corner_cut(robot: &Robot, before: &[f64], via: &[f64], after: &[f64], radius: f64) -> f64 {
     let at_via = crate::kin::tool_frame(robot, via).translation.vector;
-    let dist = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).powi(2))
-            .sum::<f64>()
-            .sqrt()
-    };
-    let most = 0.5 * dist(before, via).min(dist(via, after));
+    let most = 0.5 * distance(before, via).min(distance(via, after));
     let within = |delta: f64| {
         let path = JointPath::new(&[before.to_vec(), via.to_vec(), after.to_vec()], &[delta]);
         let mid = path.marks()[0];

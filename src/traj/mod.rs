@@ -269,12 +269,13 @@ impl Trajectory {
                 let c = u.clamp(h, (length - h).max(h));
                 let (q0, qm, qp) = (at(u), at(c - h), at(c + h));
                 let qc = at(c);
-                let dq: Vec<f64> = (0..n).map(|k| (qp[k] - qm[k]) / (2.0 * h)).collect();
-                let ddq: Vec<f64> = (0..n)
-                    .map(|k| (qp[k] - 2.0 * qc[k] + qm[k]) / (h * h))
-                    .collect();
-                let qd = (0..n).map(|k| dq[k] * ud).collect();
-                let qdd = (0..n).map(|k| ddq[k] * ud * ud + dq[k] * udd).collect();
+                let d = topp::Derivatives {
+                    d1: (0..n).map(|k| (qp[k] - qm[k]) / (2.0 * h)).collect(),
+                    d2: (0..n)
+                        .map(|k| (qp[k] - 2.0 * qc[k] + qm[k]) / (h * h))
+                        .collect(),
+                };
+                let (qd, qdd) = d.along(ud, udd);
                 (q0, qd, qdd)
             }
         }

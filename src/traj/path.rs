@@ -45,6 +45,11 @@ fn sub(a: &[f64], b: &[f64]) -> Vec<f64> {
     a.iter().zip(b).map(|(x, y)| x - y).collect()
 }
 
+/// The distance between two points of joint space.
+pub(crate) fn distance(a: &[f64], b: &[f64]) -> f64 {
+    norm(&sub(a, b))
+}
+
 fn norm(a: &[f64]) -> f64 {
     a.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
@@ -390,12 +395,7 @@ impl TimedPath {
     pub fn state(&self, t: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let (s, sd, sdd) = self.parameter(t);
         let (q, d1, d2) = self.path.derivatives(s);
-        let v = d1.iter().map(|p| p * sd).collect();
-        let a = d1
-            .iter()
-            .zip(&d2)
-            .map(|(p, pp)| pp * sd * sd + p * sdd)
-            .collect();
+        let (v, a) = Derivatives { d1, d2 }.along(sd, sdd);
         (q, v, a)
     }
 

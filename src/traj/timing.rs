@@ -184,14 +184,7 @@ pub struct Worst {
 /// The joints' velocity and acceleration along `shape` timed by `timing`, at `t`.
 fn state(shape: &dyn Shape, timing: &Timing, t: f64) -> (Vec<f64>, Vec<f64>) {
     let (s, sd, sdd) = timing.at(t);
-    let d = shape.derivatives(s, Side::Right);
-    let v = d.d1.iter().map(|p| p * sd).collect();
-    let a =
-        d.d1.iter()
-            .zip(&d.d2)
-            .map(|(p, pp)| pp * sd * sd + p * sdd)
-            .collect();
-    (v, a)
+    shape.derivatives(s, Side::Right).along(sd, sdd)
 }
 
 /// The worst ratios to the limits of the joints' velocity, acceleration and

@@ -37,6 +37,21 @@ pub struct Derivatives {
     pub d2: Vec<f64>,
 }
 
+impl Derivatives {
+    /// The joints' velocities and accelerations where the path parameter
+    /// moves at `sd` and accelerates at `sdd`: q̇ = q′ṡ, q̈ = q″ṡ² + q′s̈.
+    pub fn along(&self, sd: f64, sdd: f64) -> (Vec<f64>, Vec<f64>) {
+        let v = self.d1.iter().map(|p| p * sd).collect();
+        let a = self
+            .d1
+            .iter()
+            .zip(&self.d2)
+            .map(|(p, pp)| pp * sd * sd + p * sdd)
+            .collect();
+        (v, a)
+    }
+}
+
 /// One grid point: its path parameter, and the derivatives of the path on
 /// its two sides (the same on a smooth path; a path whose curvature jumps
 /// there, where a blend meets a straight leg, has two).
