@@ -7,7 +7,7 @@
 //!
 //! Run with `cargo bench --bench geometry`.
 
-use asmc::geom::build::{circle_segments, placed};
+use asmc::geom::build::circle_segments;
 use asmc::geom::{Region, Scene, Stack};
 use asmc::sema::model::Pose;
 use std::time::Instant;
@@ -42,7 +42,7 @@ fn parts(n: usize, rng: &mut Rng) -> Vec<Stack> {
                 position: [side * rng.next(), side * rng.next(), 0.01 * layer],
                 yaw: std::f64::consts::TAU * rng.next(),
             };
-            placed(&local, &pose)
+            local.rotated_z(pose.yaw).translated(pose.position)
         })
         .collect()
 }

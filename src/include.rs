@@ -16,7 +16,10 @@
 //! written (`fmt`, `resequence`).
 
 use crate::diagnostics::{Included, SourceFile};
-use crate::syntax::ast::{File, Item, MemberKind, Robot, RobotKind, UnitsDecl};
+use crate::syntax::ast::{
+    Csg, CsgKind, File, Item, MemberKind, MeshRef, PartDecl, Robot, RobotKind, SolidDecl,
+    StringLit, UnitsDecl,
+};
 use crate::syntax::{SyntaxError, parse_at};
 use std::path::{Path, PathBuf};
 
@@ -156,12 +159,28 @@ impl Reader<'_> {
     }
 }
 
-/// The files an included item names (a robot's URDF), relative to the
-/// included file's directory `dir`, made absolute: the checks read them
-/// from the main file's.
+/// The files an included item names (a robot's URDF, a part's mesh),
+/// relative to the included file's directory `dir`, made absolute: the
+/// checks read them from the main file's.
 fn files_from(item: &mut Item, dir: &Path) {
+    let absolute = |file: &mut StringLit| {
+        if let Ok(path) = std::fs::canonicalize(dir.join(&file.value)) {
+            file.value = path.display().to_string();
+        }
+    };
+    match item {
+        Item::Solid(SolidDecl { body, .. }) | Item::Part(PartDecl { body, .. }) => {
+            meshes_in(body, &mut |m| absolute(&mut m.file));
+            return;
+        }
+        Item::Workcell(_) => {}
+        _ => return,
+    }
     let Item::Workcell(w) = item else { return };
     for m in &mut w.members {
+        if let MemberKind::Table { body, .. } = &mut m.kind {
+            meshes_in(body, &mut |m| absolute(&mut m.file));
+        }
         if let MemberKind::Robot(Robot {
             kind: RobotKind::Urdf(file),
             ..
@@ -170,6 +189,20 @@ fn files_from(item: &mut Item, dir: &Path) {
         {
             file.value = path.display().to_string();
         }
+    }
+}
+
+/// Every `mesh(…)` in a solid.
+fn meshes_in(csg: &mut Csg, f: &mut dyn FnMut(&mut MeshRef)) {
+    match &mut csg.kind {
+        CsgKind::Mesh(m) => f(m),
+        CsgKind::Boolean { lhs, rhs, .. } => {
+            meshes_in(lhs, f);
+            meshes_in(rhs, f);
+        }
+        CsgKind::Transformed { solid, .. } => meshes_in(solid, f),
+        CsgKind::Pattern(p) => meshes_in(&mut p.solid, f),
+        CsgKind::Primitive(_) | CsgKind::Ref(_) => {}
     }
 }
 

@@ -1,9 +1,14 @@
 //! CSG trees → stacks of vertical prisms.
 
+use super::body::{self, Body};
+use super::form::{Form, turn};
+use super::import::{self, MeshProblem};
 use super::region::Region;
 use super::stack::Stack;
-use crate::base::Dim;
-use crate::sema::model::{Pose, Solid};
+use crate::base::{BoolOp, Dim};
+use crate::sema::model::Solid;
+use crate::syntax::Span;
+use parry3d_f64::math::Isometry;
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
@@ -26,25 +31,17 @@ pub fn circle_segments(radius: f64) -> usize {
     n.clamp(16, 1024).div_ceil(4) * 4
 }
 
-/// A rotation the prism representation cannot express exactly.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Unsupported {
-    pub dim: Dim,
-    pub angle: f64,
-}
-
-/// Why a solid has no stack.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Why a solid cannot be built.
+#[derive(Clone, Debug, PartialEq)]
 pub enum BuildError {
-    Unsupported(Unsupported),
     /// Its 2D Booleans would pass over more than [`MAX_BOOLEAN_VERTICES`] corners.
     TooCostly,
-}
-
-impl From<Unsupported> for BuildError {
-    fn from(u: Unsupported) -> BuildError {
-        BuildError::Unsupported(u)
-    }
+    /// A mesh that bounds no solid: the problem, the file, its `mesh(…)`.
+    Mesh(Box<(MeshProblem, String, Span)>),
+    /// A difference or intersection with a body operand.
+    BodyBoolean(BoolOp),
+    /// The operands of a union with a body operand overlap (by a depth, m).
+    UnionOverlap(f64),
 }
 
 /// The corners all the 2D Booleans of one solid may pass over, the corners of
@@ -53,99 +50,143 @@ impl From<Unsupported> for BuildError {
 /// holes over 8·10⁶ (7 s): the work of a chain grows as its square.
 pub const MAX_BOOLEAN_VERTICES: u64 = 3_000_000;
 
-/// The stack of a solid in its own frame.
+/// The form of a solid in its own frame: prisms where they are exact, else
+/// a body ([`Form`]).
 ///
 /// An operand shared by several nodes (a named solid used twice) is built
 /// once: `S2 = S1 & S1` builds `S1` once, however deep the sharing goes.
-pub fn stack(solid: &Solid) -> Result<Stack, BuildError> {
+pub fn form(solid: &Solid) -> Result<Form, BuildError> {
     let mut builder = Builder {
         built: HashMap::new(),
         work: 0,
     };
-    builder.stack(solid)
+    builder.form(solid)
 }
 
 struct Builder {
-    /// Stacks already built, by the address of their shared operand.
-    built: HashMap<*const Solid, Result<Stack, BuildError>>,
+    /// Forms already built, by the address of their shared operand.
+    built: HashMap<*const Solid, Result<Form, BuildError>>,
     /// Corners the 2D Booleans have passed over so far.
     work: u64,
 }
 
 impl Builder {
-    fn operand(&mut self, solid: &Arc<Solid>) -> Result<Stack, BuildError> {
+    fn operand(&mut self, solid: &Arc<Solid>) -> Result<Form, BuildError> {
         // Only an operand used more than once is worth keeping.
         if Arc::strong_count(solid) == 1 {
-            return self.stack(solid);
+            return self.form(solid);
         }
         let key = Arc::as_ptr(solid);
         if let Some(done) = self.built.get(&key) {
             return done.clone();
         }
-        let done = self.stack(solid);
+        let done = self.form(solid);
         self.built.insert(key, done.clone());
         done
     }
 
-    fn stack(&mut self, solid: &Solid) -> Result<Stack, BuildError> {
+    fn form(&mut self, solid: &Solid) -> Result<Form, BuildError> {
+        let prisms = |region: Region, height: f64| Form::Prisms(Stack::prism(region, 0.0, height));
         Ok(match solid {
-            Solid::Box { size } => Stack::prism(Region::rectangle(size[0], size[1]), 0.0, size[2]),
-            Solid::Cylinder { radius, height } => Stack::prism(
-                Region::disc(*radius, circle_segments(*radius)),
-                0.0,
-                *height,
-            ),
-            Solid::Prism { polygon, height } => {
-                Stack::prism(Region::polygon(polygon), 0.0, *height)
+            Solid::Box { size } => prisms(Region::rectangle(size[0], size[1]), size[2]),
+            Solid::Cylinder { radius, height } => {
+                prisms(Region::disc(*radius, circle_segments(*radius)), *height)
+            }
+            Solid::Prism { polygon, height } => prisms(Region::polygon(polygon), *height),
+            Solid::Mesh(m) => {
+                let welded = import::weld(m)
+                    .map_err(|p| BuildError::Mesh(Box::new((p, m.file.clone(), m.span))))?;
+                import::form(&welded)
             }
             Solid::Boolean { op, lhs, rhs } => {
                 let lhs = self.operand(lhs)?;
                 let rhs = self.operand(rhs)?;
-                self.work += (lhs.vertex_count() + rhs.vertex_count()) as u64;
-                if self.work > MAX_BOOLEAN_VERTICES {
-                    return Err(BuildError::TooCostly);
+                match (lhs, rhs) {
+                    (Form::Prisms(lhs), Form::Prisms(rhs)) => {
+                        self.work += (lhs.vertex_count() + rhs.vertex_count()) as u64;
+                        if self.work > MAX_BOOLEAN_VERTICES {
+                            return Err(BuildError::TooCostly);
+                        }
+                        Form::Prisms(lhs.boolean(&rhs, *op))
+                    }
+                    (lhs, rhs) if *op == BoolOp::Union => {
+                        if let Some(depth) = body::overlap_depth(&lhs, &rhs) {
+                            return Err(BuildError::UnionOverlap(depth));
+                        }
+                        Form::Body(lhs.body().union(&rhs.body()))
+                    }
+                    _ => return Err(BuildError::BodyBoolean(*op)),
                 }
-                lhs.boolean(&rhs, *op)
             }
             Solid::Translate { solid, offset } => self.operand(solid)?.translated(*offset),
             Solid::Rotate { solid, axis, angle } => {
-                let inner = self.operand(solid)?;
                 let angle = if axis.negative { -angle } else { *angle };
                 let turns = angle.rem_euclid(TAU);
                 let is = |target: f64| {
                     (turns - target).abs() < 1e-12 || (turns - target - TAU).abs() < 1e-12
                 };
-                match axis.dim {
-                    Dim::Z => inner.rotated_z(angle),
-                    _ if is(0.0) => inner,
-                    Dim::X if is(PI) => inner.flipped_about_x(),
-                    Dim::Y if is(PI) => inner.flipped_about_y(),
-                    dim => return Err(Unsupported { dim, angle }.into()),
+                if axis.dim != Dim::Z && is(0.0) {
+                    return self.operand(solid);
+                }
+                match (self.operand(solid)?, axis.dim) {
+                    (inner, Dim::Z) => inner.rotated_z(angle),
+                    (Form::Prisms(inner), Dim::X) if is(PI) => {
+                        Form::Prisms(inner.flipped_about_x())
+                    }
+                    (Form::Prisms(inner), Dim::Y) if is(PI) => {
+                        Form::Prisms(inner.flipped_about_y())
+                    }
+                    (inner, dim) => Form::Body(exact_body(solid, inner).moved(&turn(dim, angle))),
                 }
             }
         })
     }
 }
 
+/// The body of a solid about to be turned off the vertical: boxes and
+/// cylinders as parry's own cuboids and cylinders (a cylinder exact, not
+/// the stack's polygon), through translations, turns and unions; anything
+/// else from its form.
+fn exact_body(solid: &Solid, built: Form) -> Body {
+    fn exact(solid: &Solid) -> Option<Body> {
+        match solid {
+            Solid::Box { size } => Some(Body::cuboid(*size)),
+            Solid::Cylinder { radius, height } => Some(Body::cylinder(*radius, *height)),
+            Solid::Translate { solid, offset } => {
+                Some(exact(solid)?.moved(&Isometry::translation(offset[0], offset[1], offset[2])))
+            }
+            Solid::Rotate { solid, axis, angle } => {
+                let angle = if axis.negative { -angle } else { *angle };
+                Some(exact(solid)?.moved(&turn(axis.dim, angle)))
+            }
+            Solid::Boolean {
+                op: BoolOp::Union,
+                lhs,
+                rhs,
+            } => {
+                let (a, b) = (exact(lhs)?, exact(rhs)?);
+                let overlapping =
+                    body::overlap_depth(&Form::Body(a.clone()), &Form::Body(b.clone()));
+                overlapping.is_none().then(|| a.union(&b))
+            }
+            _ => None,
+        }
+    }
+    exact(solid).unwrap_or_else(|| built.body())
+}
+
 /// The primitives of a solid, each use of a shared operand counted.
 pub fn primitives(solid: &Solid) -> u64 {
     match solid {
-        Solid::Box { .. } | Solid::Cylinder { .. } | Solid::Prism { .. } => 1,
+        Solid::Box { .. } | Solid::Cylinder { .. } | Solid::Prism { .. } | Solid::Mesh(_) => 1,
         Solid::Boolean { lhs, rhs, .. } => primitives(lhs) + primitives(rhs),
         Solid::Translate { solid, .. } | Solid::Rotate { solid, .. } => primitives(solid),
     }
 }
 
-/// The stack of a solid placed at a pose: turned by the yaw about its own
-/// origin, then moved to the pose's position.
-pub fn placed(stack: &Stack, pose: &Pose) -> Stack {
-    stack.rotated_z(pose.yaw).translated(pose.position)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::base::BoolOp;
 
     #[test]
     fn a_solid_shared_sixty_times_over_is_built_once_per_level() {
@@ -160,7 +201,7 @@ mod tests {
                 rhs: solid,
             });
         }
-        let volume = stack(&solid).expect("no rotation").volume();
+        let volume = form(&solid).expect("no rotation").volume();
         // 6 cm³, to the 2D engine's snapping (about 1e-9 relative).
         assert!((volume - 6e-6).abs() < 6e-6 * 1e-8, "volume {volume}");
     }

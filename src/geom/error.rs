@@ -25,7 +25,7 @@ pub enum GeomError {
         part: String,
         support: String,
         area: String,
-        #[label("touches `{support}` over {area}")]
+        #[label("touches `{support}` {area}")]
         span: Span,
         #[help]
         help: String,
@@ -55,17 +55,16 @@ pub enum GeomError {
         span: Span,
     },
 
-    #[error("`{part}` is turned by {angle} about {axis}, which the geometry cannot represent")]
+    #[error("the table `{part}` is not a stack of upright prisms: {why}")]
     #[diagnostic(
         code(asmc::E0205),
         help(
-            "solids are stacks of vertical prisms: rotate about z by any angle, about x or y only by 180°; model the part upright instead"
+            "the table is boxes, cylinders, extrusions and their Booleans, turned about z by any angle or about x or y by a half turn; a part may be turned any way, the table may not"
         )
     )]
-    UnsupportedRotation {
+    TableNotPrisms {
         part: String,
-        angle: String,
-        axis: &'static str,
+        why: String,
         #[label("in this solid")]
         span: Span,
     },
@@ -133,5 +132,74 @@ pub enum GeomError {
         span: Span,
         #[help]
         help: String,
+    },
+
+    #[error("the mesh {file} of `{part}` is not closed: {measured}")]
+    #[diagnostic(code(asmc::E0211))]
+    MeshNotClosed {
+        part: String,
+        file: String,
+        measured: String,
+        #[label("{label}")]
+        span: Span,
+        label: String,
+        #[help]
+        help: String,
+    },
+
+    #[error("the mesh {file} of `{part}` is not consistently oriented: {measured}")]
+    #[diagnostic(code(asmc::E0212))]
+    MeshMisoriented {
+        part: String,
+        file: String,
+        measured: String,
+        #[label("{label}")]
+        span: Span,
+        label: String,
+        #[help]
+        help: String,
+    },
+
+    #[error("the mesh {file} of `{part}` has a triangle without area: {measured}")]
+    #[diagnostic(code(asmc::E0213))]
+    MeshDegenerate {
+        part: String,
+        file: String,
+        measured: String,
+        #[label("{label}")]
+        span: Span,
+        label: String,
+        #[help]
+        help: String,
+    },
+
+    #[error(
+        "the solid of `{part}` takes {operation} of a mesh or turned solid, which cannot be built"
+    )]
+    #[diagnostic(
+        code(asmc::E0214),
+        help(
+            "a mesh, or a solid turned about x or y off a half turn, can be moved, turned and joined to others (`+`); cut its holes in the CAD model, or cut the solid before turning it (`(box(…) - cylinder(…)) @ rotate(x: 90)`)"
+        )
+    )]
+    BodyBoolean {
+        part: String,
+        operation: &'static str,
+        #[label("in this solid")]
+        span: Span,
+    },
+
+    #[error("the solids joined in `{part}` overlap by {depth}")]
+    #[diagnostic(
+        code(asmc::E0215),
+        help(
+            "a union with a mesh or a turned solid joins solids that meet face to face; move them apart until they only touch, or make them one mesh"
+        )
+    )]
+    UnionOverlap {
+        part: String,
+        depth: String,
+        #[label("in this union")]
+        span: Span,
     },
 }

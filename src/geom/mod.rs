@@ -7,9 +7,12 @@
 //! [`build::CHORD_TOLERANCE`], rotations about z by any angle and about x or y
 //! by 180° only.
 
+pub mod body;
 pub mod broad;
 pub mod build;
 pub(crate) mod error;
+pub mod form;
+pub mod import;
 pub mod mesh;
 pub mod query;
 pub mod region;
@@ -18,11 +21,12 @@ pub mod stl;
 mod stock;
 
 pub use error::GeomError;
+pub use form::Form;
 pub use region::Region;
 pub use stack::Stack;
 
 use crate::base;
-use crate::sema::model::{Axis, Model, PartId, Pose, Support};
+use crate::sema::model::{Axis, Model, PartId, Pose, Solid, Support};
 use crate::syntax::Span;
 use stack::Aabb;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -32,8 +36,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// grasp, its final pose), built once.
 pub struct Scene {
     pub table: Stack,
+    /// The table as the pair queries take it.
+    pub(crate) table_form: Form,
     /// In the taught order, each in its final pose.
-    pub parts: Vec<Stack>,
+    pub parts: Vec<Form>,
     /// In the taught order: each part in its own frame.
     pub shapes: Vec<Shape>,
     pub footprints: Vec<Region>,
@@ -42,43 +48,40 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// Build every solid; unsupported rotations and empty solids are diagnostics.
+    /// Build every solid; a table that is not prisms, a mesh that bounds no
+    /// solid and an empty solid are diagnostics.
     pub fn build(model: &Model) -> Result<Scene, Vec<GeomError>> {
         let mut errors = Vec::new();
-        let solid = |s, name: &str, span: Span, errors: &mut Vec<GeomError>| match build::stack(s) {
-            Ok(stack) if stack.is_empty() => {
+        let solid = |s, name: &str, span: Span, errors: &mut Vec<GeomError>| match build::form(s) {
+            Ok(form) if form.is_empty() => {
                 errors.push(GeomError::EmptySolid {
                     part: name.to_string(),
                     span,
                 });
-                Stack::default()
+                Form::default()
             }
-            Ok(stack) => stack,
-            Err(build::BuildError::TooCostly) => {
-                errors.push(GeomError::TooCostly {
-                    part: name.to_string(),
-                    primitives: build::primitives(s),
-                    limit: build::MAX_BOOLEAN_VERTICES,
-                    span,
-                });
-                Stack::default()
-            }
-            Err(build::BuildError::Unsupported(u)) => {
-                errors.push(GeomError::UnsupportedRotation {
-                    part: name.to_string(),
-                    angle: format!("{} deg", base::rounded(u.angle.to_degrees(), 6)),
-                    axis: u.dim.name(),
-                    span,
-                });
-                Stack::default()
+            Ok(form) => form,
+            Err(e) => {
+                errors.push(build_error(e, s, name, span));
+                Form::default()
             }
         };
-        let table = solid(
+        let table = match solid(
             &model.table.solid,
             &model.table.name,
             model.table.span,
             &mut errors,
-        );
+        ) {
+            Form::Prisms(stack) => stack,
+            Form::Body(_) => {
+                errors.push(GeomError::TableNotPrisms {
+                    part: model.table.name.clone(),
+                    why: not_prisms(&model.table.solid),
+                    span: model.table.span,
+                });
+                Stack::default()
+            }
+        };
         let shapes: Vec<Shape> = model
             .parts
             .iter()
@@ -98,6 +101,11 @@ impl Scene {
 
     /// A scene of already built solids, each its own frame (for tests and benchmarks).
     pub fn new(table: Stack, parts: Vec<Stack>) -> Scene {
+        Scene::of_forms(table, parts.into_iter().map(Form::Prisms).collect())
+    }
+
+    /// A scene of already built forms, each its own frame (for tests).
+    pub fn of_forms(table: Stack, parts: Vec<Form>) -> Scene {
         let at_origin = Pose::turn(0.0);
         let shapes = parts
             .into_iter()
@@ -108,13 +116,14 @@ impl Scene {
 
     /// The scene of parts given in their own frames, each in its final pose.
     fn of_shapes(table: Stack, shapes: Vec<Shape>) -> Scene {
-        let parts: Vec<Stack> = shapes
+        let parts: Vec<Form> = shapes
             .iter()
-            .map(|s| build::placed(&s.local, &s.final_pose))
+            .map(|s| s.local.placed(&s.final_pose))
             .collect();
-        let footprints = parts.iter().map(Stack::footprint).collect();
-        let bounds = parts.iter().map(Stack::bounds).collect();
+        let footprints = parts.iter().map(Form::footprint).collect();
+        let bounds = parts.iter().map(Form::bounds).collect();
         Scene {
+            table_form: Form::Prisms(table.clone()),
             table,
             parts,
             shapes,
@@ -157,8 +166,8 @@ impl Scene {
             return false;
         }
         self.exact_tests.fetch_add(1, Ordering::Relaxed);
-        (a_in_b && query::blocks_insertion(&self.parts[j.0], &self.parts[i.0], along_i))
-            || (b_in_a && query::blocks_insertion(&self.parts[i.0], &self.parts[j.0], along_j))
+        (a_in_b && form::blocks_insertion(&self.parts[j.0], &self.parts[i.0], along_i))
+            || (b_in_a && form::blocks_insertion(&self.parts[i.0], &self.parts[j.0], along_j))
     }
 
     /// The parts' boxes in a grid for the blocking rule's row queries: each
@@ -244,7 +253,7 @@ const EMPTY_RECT: region::Rect = region::Rect {
 #[derive(Clone, Debug)]
 pub struct Shape {
     /// The solid in the part's own frame.
-    pub local: Stack,
+    pub local: Form,
     /// Where the gripper holds it.
     pub grasp: Grasp,
     /// Where its task places it.
@@ -263,7 +272,7 @@ pub struct Grasp {
 }
 
 impl Shape {
-    fn new(local: Stack, final_pose: Pose) -> Shape {
+    fn new(local: Form, final_pose: Pose) -> Shape {
         let b = local.bounds().unwrap_or(Aabb {
             min: [0.0; 3],
             max: [0.0; 3],
@@ -296,6 +305,139 @@ impl Shape {
     pub fn grasp_at(&self, pose: &Pose) -> [f64; 3] {
         pose.apply(self.grasp.point)
     }
+}
+
+/// The diagnostic of a solid that cannot be built.
+fn build_error(e: build::BuildError, solid: &Solid, part: &str, span: Span) -> GeomError {
+    use build::BuildError;
+    let part = part.to_string();
+    match e {
+        BuildError::TooCostly => GeomError::TooCostly {
+            part,
+            primitives: build::primitives(solid),
+            limit: build::MAX_BOOLEAN_VERTICES,
+            span,
+        },
+        BuildError::Mesh(m) => {
+            let (problem, file, span) = *m;
+            mesh_error(problem, &file, part, span)
+        }
+        BuildError::BodyBoolean(op) => GeomError::BodyBoolean {
+            part,
+            operation: match op {
+                base::BoolOp::Difference => "a difference",
+                _ => "an intersection",
+            },
+            span,
+        },
+        BuildError::UnionOverlap(depth) => GeomError::UnionOverlap {
+            part,
+            depth: format!("{} mm", mm(depth)),
+            span,
+        },
+    }
+}
+
+/// The diagnostic of a mesh that bounds no solid.
+fn mesh_error(problem: import::MeshProblem, file: &str, part: String, span: Span) -> GeomError {
+    use import::MeshProblem;
+    let point = |p: [f64; 3]| format!("({}, {}, {})", mm(p[0]), mm(p[1]), mm(p[2]));
+    let others = |n: usize, what: &str| match n {
+        0 | 1 => String::new(),
+        2 => format!(", and 1 other {what}"),
+        n => format!(", and {} other {what}s", n - 1),
+    };
+    match problem {
+        MeshProblem::NotClosed { edges, a, b, faces } => {
+            GeomError::MeshNotClosed {
+                part,
+                file: printer_string(file),
+                measured: format!(
+                    "the edge from {} to {} mm borders {faces} triangle{}{}",
+                    point(a),
+                    point(b),
+                    if faces == 1 { "" } else { "s" },
+                    others(edges, "such edge")
+                ),
+                label: format!("{edges} edge{} not shared by two triangles", if edges == 1 { "" } else { "s" }),
+                span,
+                help: "a solid's surface has no hole and no fin: every edge borders exactly two triangles; close the mesh (export the solid body, not a surface) in the CAD tool".into(),
+            }
+        }
+        MeshProblem::Misoriented { edges, a, b, volume } => {
+            let (measured, help) = if edges == 0 {
+                (
+                    format!("its triangles wind inward (a volume of {} mm³)", mm3(volume)),
+                    "reverse the corners of every triangle so that each winds counter-clockwise seen from outside (most mesh tools: \"flip normals\")",
+                )
+            } else {
+                (
+                    format!(
+                        "the two triangles on the edge from {} to {} mm run along it the same way{}",
+                        point(a),
+                        point(b),
+                        others(edges, "such edge")
+                    ),
+                    "make every triangle wind counter-clockwise seen from outside (most mesh tools: \"recalculate normals outside\")",
+                )
+            };
+            GeomError::MeshMisoriented {
+                part,
+                file: printer_string(file),
+                measured,
+                label: "triangles facing inward".into(),
+                span,
+                help: help.into(),
+            }
+        }
+        MeshProblem::Degenerate { index, corners, count } => {
+            GeomError::MeshDegenerate {
+                part,
+                file: printer_string(file),
+                measured: format!(
+                    "triangle {index} has corners {}, {} and {} mm{}",
+                    point(corners[0]),
+                    point(corners[1]),
+                    point(corners[2]),
+                    others(count, "triangle")
+                ),
+                label: format!("{count} triangle{} without area", if count == 1 { "" } else { "s" }),
+                span,
+                help: "remove the triangles whose corners are on one line or the same point (most mesh tools: \"merge by distance\", \"dissolve degenerate\")".into(),
+            }
+        }
+    }
+}
+
+/// `"meshes/a.stl"`, as the file names it.
+fn printer_string(file: &str) -> String {
+    crate::syntax::printer::string(file)
+}
+
+/// Why a solid (the table's) is not prisms: its first turn off the
+/// vertical, or its first mesh with slanted faces.
+fn not_prisms(solid: &Solid) -> String {
+    fn first(solid: &Solid) -> Option<String> {
+        match solid {
+            Solid::Rotate { solid, axis, angle } => first(solid).or_else(|| {
+                (axis.dim != base::Dim::Z).then(|| {
+                    format!(
+                        "it is turned by {} deg about {}",
+                        base::rounded(angle.to_degrees(), 6),
+                        axis.dim.name()
+                    )
+                })
+            }),
+            Solid::Mesh(m) => Some(format!(
+                "the mesh {} has faces neither horizontal nor vertical",
+                printer_string(&m.file)
+            )),
+            Solid::Boolean { lhs, rhs, .. } => first(lhs).or_else(|| first(rhs)),
+            Solid::Translate { solid, .. } => first(solid),
+            _ => None,
+        }
+    }
+    first(solid).unwrap_or_else(|| "it is turned off the vertical".into())
 }
 
 /// Where the task of part `id` places it.
@@ -346,21 +488,19 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
         let below = below_among(&mut candidates[i].iter().copied());
         let before_overlaps = errors.len();
         for b in below.iter().filter(|b| b.in_z) {
-            let volume = query::overlap_volume(placing.part, b.stack);
-            if volume > query::VOLUME_TOLERANCE {
+            if let Some(overlap) = form::overlap(placing.part, b.stack) {
                 errors.push(GeomError::Interpenetrating {
                     part: placing.name.clone(),
                     other: b.name.to_string(),
-                    volume: format!("{} mm³", mm3(volume)),
+                    volume: overlap.text(),
                     span,
                 });
             }
         }
-        let touching: Vec<(Support, f64)> = below
+        let touching: Vec<(Support, form::Contact)> = below
             .iter()
             .filter(|b| b.in_z)
-            .map(|b| (b.support, query::contact_area(placing.part, b.stack)))
-            .filter(|(_, area)| *area > region::AREA_TOLERANCE)
+            .filter_map(|b| form::contact(placing.part, b.stack).map(|c| (b.support, c)))
             .collect();
         // A part sunk into another does not rest on its top: that it floats,
         // or misses a support it names, would only repeat the overlap.
@@ -388,7 +528,7 @@ pub fn check(model: &Model) -> (Option<Scene>, Vec<GeomError>) {
 
 /// The part being placed: its solid in its final pose, its name, the `place`.
 struct Placing<'s> {
-    part: &'s Stack,
+    part: &'s Form,
     name: &'s String,
     span: Span,
 }
@@ -396,7 +536,7 @@ struct Placing<'s> {
 /// What is already there under a part, in plan: the table or a part placed before.
 struct Below<'s> {
     support: Support,
-    stack: &'s Stack,
+    stack: &'s Form,
     name: &'s str,
     /// Whether its heights meet the part's (within the tolerance).
     in_z: bool,
@@ -414,6 +554,7 @@ fn below<'s>(
     parts: &mut dyn Iterator<Item = usize>,
 ) -> Vec<Below<'s>> {
     let table_bounds = scene.table.bounds();
+    let table = &scene.table_form;
     let near = |b: &Option<Aabb>| b.is_some_and(|b| b.footprint().meets(&bounds.footprint()));
     let z_meets = |b: Option<Aabb>| {
         b.is_some_and(|o| {
@@ -425,7 +566,7 @@ fn below<'s>(
     if near(&table_bounds) {
         below.push(Below {
             support: Support::Table,
-            stack: &scene.table,
+            stack: table,
             name: &model.table.name,
             in_z: z_meets(table_bounds),
         });
@@ -447,7 +588,7 @@ fn below<'s>(
 fn floating(placing: &Placing<'_>, below: &[Below<'_>]) -> GeomError {
     let nearest = below
         .iter()
-        .filter_map(|b| query::gap_below(placing.part, b.stack).map(|g| (g, b.name)))
+        .filter_map(|b| form::gap_below(placing.part, b.stack).map(|g| (g, b.name)))
         .min_by(|a, b| a.0.total_cmp(&b.0));
     let measured = match nearest {
         Some((gap, n)) => format!("it is {} mm above `{n}`", mm(gap)),
@@ -470,7 +611,7 @@ fn claims(
     scene: &Scene,
     placing: &Placing<'_>,
     claimed: &[Support],
-    touching: &[(Support, f64)],
+    touching: &[(Support, form::Contact)],
     overlaps: bool,
     errors: &mut Vec<GeomError>,
 ) {
@@ -480,7 +621,7 @@ fn claims(
         Support::Part(p) => model.parts[p.0].name.clone(),
     };
     let support_stack = |s: Support| match s {
-        Support::Table => &scene.table,
+        Support::Table => &scene.table_form,
         Support::Part(p) => &scene.parts[p.0],
     };
     for s in claimed {
@@ -488,7 +629,7 @@ fn claims(
             continue;
         }
         let other = support_stack(*s);
-        let measured = match query::gap_below(part, other) {
+        let measured = match form::gap_below(part, other) {
             Some(gap) => format!("it is {} mm above it", mm(gap)),
             None if query::footprints_overlap(&part.footprint(), &other.footprint()) => {
                 "it is not above it".to_string()
@@ -506,12 +647,12 @@ fn claims(
             ),
         });
     }
-    for (t, area) in touching {
+    for (t, contact) in touching {
         if !claimed.contains(t) {
             errors.push(GeomError::UnclaimedSupport {
                 part: name.clone(),
                 support: support_name(*t),
-                area: format!("{} mm²", mm2(*area)),
+                area: contact.text(),
                 span,
                 help: format!("add it: `place {name} on …, {}`", support_name(*t)),
             });

@@ -204,6 +204,35 @@ impl Stack {
         out
     }
 
+    /// The triangles of its surface, each wound counter-clockwise seen from
+    /// outside: every slab's top and bottom, and its walls.
+    pub fn surface(&self) -> Vec<[[f64; 3]; 3]> {
+        let mut out = Vec::new();
+        for slab in &self.slabs {
+            let (z0, z1) = (slab.z0, slab.z1);
+            for [a, b, c] in slab.region.triangles() {
+                out.push([[a[0], a[1], z1], [b[0], b[1], z1], [c[0], c[1], z1]]);
+                out.push([[a[0], a[1], z0], [c[0], c[1], z0], [b[0], b[1], z0]]);
+            }
+            for outline in slab.region.polygons() {
+                for ring in std::iter::once(&outline.exterior).chain(&outline.holes) {
+                    for w in ring.windows(2) {
+                        let (a, b) = (w[0], w[1]);
+                        let q = [
+                            [a[0], a[1], z0],
+                            [b[0], b[1], z0],
+                            [b[0], b[1], z1],
+                            [a[0], a[1], z1],
+                        ];
+                        out.push([q[0], q[1], q[2]]);
+                        out.push([q[0], q[2], q[3]]);
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// Faces looking down: at each slab's bottom, the part of its region not
     /// resting on the slab directly below it.
     pub fn bottom_faces(&self) -> Vec<(f64, Region)> {

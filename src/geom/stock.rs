@@ -13,9 +13,10 @@
 //! source order; the last one shown says how many more there are.
 
 use super::error::GeomError;
+use super::form::{self, Contact, Form, Overlap};
 use super::region::{self, Rect};
-use super::stack::{Aabb, Stack, Z_TOLERANCE};
-use super::{EMPTY_RECT, Scene, broad, build, mm, mm2, mm3, query};
+use super::stack::{Aabb, Z_TOLERANCE};
+use super::{EMPTY_RECT, Scene, broad, mm, mm2};
 use crate::sema::model::{Model, Pose};
 
 /// At most this many diagnostics of each kind (E0208, E0209, E0210).
@@ -29,13 +30,13 @@ const AREA_RELATIVE: f64 = 1e-6;
 /// The diagnostics of the stock poses of `model`, whose solids `scene` holds.
 pub(super) fn check(model: &Model, scene: &Scene) -> Vec<GeomError> {
     let n = model.parts.len();
-    let stocks: Vec<Stack> = (0..n)
-        .map(|i| build::placed(&scene.shapes[i].local, &model.parts[i].stock))
+    let stocks: Vec<Form> = (0..n)
+        .map(|i| scene.shapes[i].local.placed(&model.parts[i].stock))
         .collect();
-    let bounds: Vec<Option<Aabb>> = stocks.iter().map(Stack::bounds).collect();
+    let bounds: Vec<Option<Aabb>> = stocks.iter().map(Form::bounds).collect();
     let table = Table {
         name: &model.table.name,
-        stack: &scene.table,
+        stack: &scene.table_form,
         bounds: scene.table.bounds(),
         tops: scene.table.top_faces(),
     };
@@ -67,8 +68,7 @@ pub(super) fn check(model: &Model, scene: &Scene) -> Vec<GeomError> {
         let mut from = i + 1;
         while let Some(j) = row.next_at_least(from).filter(|&j| j < n) {
             from = j + 1;
-            let volume = shared(&stocks[i], bounds[i], &stocks[j], bounds[j]);
-            if volume > query::VOLUME_TOLERANCE {
+            if let Some(overlap) = shared(&stocks[i], bounds[i], &stocks[j], bounds[j]) {
                 // Reported at the stock written later, naming the earlier one.
                 let (p, q) = if part(i).stock_span.start >= part(j).stock_span.start {
                     (i, j)
@@ -79,7 +79,7 @@ pub(super) fn check(model: &Model, scene: &Scene) -> Vec<GeomError> {
                 found.overlaps.push(GeomError::StockOverlap {
                     part: part(p).name.clone(),
                     other: format!("the stock of `{}`", part(q).name),
-                    volume: format!("{} mm³", mm3(volume)),
+                    volume: overlap.text(),
                     span: part(p).stock_span,
                     help: format!(
                         "each part waits at its own spot on the table: move `{}` or `{}`{}",
@@ -102,13 +102,12 @@ pub(super) fn check(model: &Model, scene: &Scene) -> Vec<GeomError> {
             if j == i {
                 continue;
             }
-            let volume = shared(&stocks[i], bounds[i], &scene.parts[j], scene.bounds[j]);
-            if volume > query::VOLUME_TOLERANCE {
+            if let Some(overlap) = shared(&stocks[i], bounds[i], &scene.parts[j], scene.bounds[j]) {
                 let clear = clearing(&part(i).stock, bounds[i], scene.bounds[j]);
                 found.overlaps.push(GeomError::StockOverlap {
                     part: part(i).name.clone(),
                     other: format!("the final pose of `{}`", part(j).name),
-                    volume: format!("{} mm³", mm3(volume)),
+                    volume: overlap.text(),
                     span: part(i).stock_span,
                     help: format!(
                         "the assembly would be built into it: move the stock off the assembly{}",
@@ -125,17 +124,15 @@ pub(super) fn check(model: &Model, scene: &Scene) -> Vec<GeomError> {
     found.into_errors()
 }
 
-/// The volume two solids share, their boxes compared first.
-fn shared(a: &Stack, ab: Option<Aabb>, b: &Stack, bb: Option<Aabb>) -> f64 {
-    let (Some(ab), Some(bb)) = (ab, bb) else {
-        return 0.0;
-    };
+/// What two solids share, their boxes compared first.
+fn shared(a: &Form, ab: Option<Aabb>, b: &Form, bb: Option<Aabb>) -> Option<Overlap> {
+    let (ab, bb) = (ab?, bb?);
     let apart = (0..3)
         .any(|d| ab.max[d] <= bb.min[d] + Z_TOLERANCE || bb.max[d] <= ab.min[d] + Z_TOLERANCE);
     if apart {
-        return 0.0;
+        return None;
     }
-    query::overlap_volume(a, b)
+    form::overlap(a, b)
 }
 
 /// The shortest move along x or y that takes the footprint box `mine` of a
@@ -166,7 +163,7 @@ fn at(p: [f64; 3]) -> String {
 /// A stock being checked: the part's solid at its stock pose.
 struct Stock<'s> {
     name: &'s str,
-    stack: &'s Stack,
+    stack: &'s Form,
     bounds: Aabb,
     pose: Pose,
     span: crate::syntax::Span,
@@ -175,7 +172,7 @@ struct Stock<'s> {
 /// The workcell's table, with its faces looking up.
 struct Table<'s> {
     name: &'s str,
-    stack: &'s Stack,
+    stack: &'s Form,
     bounds: Option<Aabb>,
     tops: Vec<(f64, region::Region)>,
 }
@@ -193,14 +190,12 @@ impl Table<'_> {
                 .push(self.off(stock, "nothing of the table is under it".into()));
             return false;
         }
-        let volume = query::overlap_volume(stock.stack, self.stack);
-        if volume > query::VOLUME_TOLERANCE {
-            found.overlaps.push(self.sunk(stock, volume));
+        if let Some(overlap) = form::overlap(stock.stack, self.stack) {
+            found.overlaps.push(self.sunk(stock, overlap));
             return false;
         }
-        let contact = query::contact_area(stock.stack, self.stack);
-        if contact <= region::AREA_TOLERANCE {
-            match query::gap_below(stock.stack, self.stack) {
+        let Some(contact) = form::contact(stock.stack, self.stack) else {
+            match form::gap_below(stock.stack, self.stack) {
                 Some(gap) if gap > Z_TOLERANCE => {
                     let mut to = stock.pose.position;
                     to[2] -= gap;
@@ -221,20 +216,34 @@ impl Table<'_> {
                     .push(self.off(stock, "no face of it lies on the table's top".into())),
             }
             return false;
-        }
-        let lowest: f64 = stock
-            .stack
-            .bottom_faces()
-            .iter()
-            .filter(|(z, _)| *z <= stock.bounds.min[2] + Z_TOLERANCE)
-            .map(|(_, face)| face.area())
-            .sum();
-        let overhang = lowest - contact;
-        if overhang > region::AREA_TOLERANCE.max(AREA_RELATIVE * lowest) {
+        };
+        // Between stacks, the lowest face against the contact; a body's
+        // footprint against the table's top.
+        let (whole, on, what) = match (stock.stack, contact) {
+            (Form::Prisms(s), Contact::Area(area)) => {
+                let lowest: f64 = s
+                    .bottom_faces()
+                    .iter()
+                    .filter(|(z, _)| *z <= stock.bounds.min[2] + Z_TOLERANCE)
+                    .map(|(_, face)| face.area())
+                    .sum();
+                (lowest, area, "bottom face")
+            }
+            _ => {
+                let footprint = stock.stack.footprint();
+                let top = self
+                    .tops
+                    .iter()
+                    .fold(region::Region::empty(), |acc, (_, f)| acc.union(f));
+                (footprint.area(), footprint.overlap_area(&top), "footprint")
+            }
+        };
+        let overhang = whole - on;
+        if overhang > region::AREA_TOLERANCE.max(AREA_RELATIVE * whole) {
             let measured = format!(
-                "{} mm² of its bottom face ({} %) is not over the table's top",
+                "{} mm² of its {what} ({} %) is not over the table's top",
                 mm2(overhang),
-                crate::base::rounded(100.0 * overhang / lowest, 1)
+                crate::base::rounded(100.0 * overhang / whole, 1)
             );
             found.off.push(self.off(stock, measured));
             return false;
@@ -244,7 +253,7 @@ impl Table<'_> {
 
     /// E0208 with the table: how far to raise the stock, if its footprint is
     /// under the table's top.
-    fn sunk(&self, stock: &Stock<'_>, volume: f64) -> GeomError {
+    fn sunk(&self, stock: &Stock<'_>, overlap: Overlap) -> GeomError {
         let footprint = stock.stack.footprint();
         let top = self
             .tops
@@ -267,7 +276,7 @@ impl Table<'_> {
         GeomError::StockOverlap {
             part: stock.name.to_string(),
             other: format!("the table `{}`", self.name),
-            volume: format!("{} mm³", mm3(volume)),
+            volume: overlap.text(),
             span: stock.span,
             help,
         }

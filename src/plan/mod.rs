@@ -20,7 +20,7 @@ pub use error::PlanError;
 pub use matrices::Matrices;
 pub use poset::Poset;
 
-use crate::geom::{Scene, query};
+use crate::geom::Scene;
 use crate::sema::model::{Model, PartId, Support};
 use crate::syntax::Span;
 use count::Counts;
@@ -227,12 +227,12 @@ fn check_directions(
     let mut errors = Vec::new();
     for &(i, j) in constraints {
         let (span_j, along_j) = place_of(model, j);
-        if !query::blocks_insertion(&scene.parts[i], &scene.parts[j], along_j) {
+        if !crate::geom::form::blocks_insertion(&scene.parts[i], &scene.parts[j], along_j) {
             continue;
         }
         let (span_i, along_i) = place_of(model, i);
         let (a, b) = (&model.parts[i].name, &model.parts[j].name);
-        if query::blocks_insertion(&scene.parts[j], &scene.parts[i], along_i) {
+        if crate::geom::form::blocks_insertion(&scene.parts[j], &scene.parts[i], along_i) {
             errors.push(PlanError::Interlocked {
                 cycle: format!("`{a}` blocks `{b}` and `{b}` blocks `{a}`"),
                 span: span_i,

@@ -32,7 +32,7 @@ pub fn volumes(model: &Model) -> Vec<f64> {
     model
         .parts
         .iter()
-        .map(|p| crate::geom::build::stack(&p.solid).map_or(0.0, |s| s.volume()))
+        .map(|p| crate::geom::build::form(&p.solid).map_or(0.0, |f| f.volume()))
         .collect()
 }
 

@@ -411,6 +411,17 @@ pub enum SemaError {
         help: String,
     },
 
+    #[error("the mesh {file}: {problem}")]
+    #[diagnostic(code(asmc::E0174))]
+    BadMesh {
+        file: String,
+        problem: String,
+        #[label("this STL file")]
+        span: Span,
+        #[help]
+        help: String,
+    },
+
     #[error("a {kind} robot has no dimension `{name}`")]
     #[diagnostic(code(asmc::E0143))]
     UnknownRobotParam {

@@ -97,7 +97,7 @@ pub fn analyse_in(file: &File, dir: Option<&std::path::Path>) -> Analysis {
         names: parts.iter().map(|p| p.name.name.as_str()).collect(),
         spans: parts.iter().map(|p| p.name.span).collect(),
     };
-    let mut resolver = solids::Solids::new(solids.clone(), part_names.names.clone(), &units);
+    let mut resolver = solids::Solids::new(solids.clone(), part_names.names.clone(), &units, dir);
     let shapes: Vec<_> = parts
         .iter()
         .map(|p| resolver.resolve(&p.body, &mut errors))

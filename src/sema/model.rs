@@ -59,7 +59,7 @@ pub struct Part {
 ///
 /// Operands are shared: every use of a named solid points at the one tree
 /// resolved for it, so the model is a DAG (`S2 = S1 & S1` holds `S1` once) and
-/// the geometry builds each shared operand once (`geom::build::stack`).
+/// the geometry builds each shared operand once (`geom::build::form`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Solid {
     /// `[0, x] × [0, y] × [0, z]`.
@@ -90,6 +90,22 @@ pub enum Solid {
         axis: Axis,
         angle: f64,
     },
+    /// A solid read from an STL file (`mesh("…")`).
+    Mesh(Arc<MeshSolid>),
+}
+
+/// A mesh part's triangles as read, and what the geometry needs to check
+/// them and to say where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshSolid {
+    /// The file as written.
+    pub file: String,
+    /// The triangles as read (three corners each, not yet shared).
+    pub mesh: crate::geom::mesh::Mesh,
+    /// Metres per unit of the file's coordinates.
+    pub scale: f64,
+    /// The `mesh(…)` call.
+    pub span: crate::syntax::Span,
 }
 
 /// A coordinate axis with a sense.

@@ -1,13 +1,17 @@
 //! CSG expressions → [`Solid`] trees in SI units, named solids expanded.
 
 use super::error::SemaError;
-use super::model::{Axis, Solid};
+use super::model::{Axis, MeshSolid, Solid};
 use super::units::{Kind, Units};
+use crate::geom::stl::StlError;
 use crate::suggest;
 use crate::syntax::Span;
-use crate::syntax::ast::{Csg, CsgKind, Point2, PrimitiveKind, Quantity, SolidDecl, TransformKind};
+use crate::syntax::ast::{
+    Csg, CsgKind, MeshRef, Point2, PrimitiveKind, Quantity, SolidDecl, TransformKind,
+};
 use crate::syntax::printer;
 use std::collections::{HashMap, HashSet};
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// The most nodes (primitives, Booleans, placements) a solid may have with its
@@ -31,6 +35,23 @@ pub struct Solids<'a> {
     /// a solid used.
     marking: bool,
     units: &'a Units,
+    /// Where the files the solids name are found.
+    dir: Option<&'a Path>,
+    /// The meshes read, by path and scale.
+    meshes: HashMap<(PathBuf, u64), Arc<MeshSolid>>,
+}
+
+/// What to do about an STL file that cannot be read.
+fn mesh_help(e: &StlError) -> String {
+    match e {
+        StlError::Read(_) => {
+            "check the path: it is relative to the `.asm` file that names it".into()
+        }
+        StlError::TooLarge(_) | StlError::TooManyTriangles(_) => {
+            "simplify the mesh in the CAD tool (a coarser tessellation) before exporting it".into()
+        }
+        _ => "export the part again as STL (binary or ASCII) from the CAD tool".into(),
+    }
 }
 
 #[derive(Clone)]
@@ -61,8 +82,11 @@ impl<'a> Solids<'a> {
         decls: HashMap<&'a str, &'a SolidDecl>,
         part_names: Vec<&'a str>,
         units: &'a Units,
+        dir: Option<&'a Path>,
     ) -> Solids<'a> {
         Solids {
+            dir,
+            meshes: HashMap::new(),
             decls,
             part_names,
             state: HashMap::new(),
@@ -108,6 +132,9 @@ impl<'a> Solids<'a> {
                 .primitive(&p.kind, errors)
                 .map(|solid| Resolved::new(solid, 1)),
             CsgKind::Ref(name) => self.reference(&name.name, name.span, stack, errors),
+            CsgKind::Mesh(m) => self
+                .mesh(m, csg.span, errors)
+                .map(|mesh| Resolved::new(Solid::Mesh(mesh), 1)),
             // Elaboration has made every pattern the union of its copies.
             CsgKind::Pattern(_) => None,
             CsgKind::Boolean { op, lhs, rhs } => {
@@ -272,6 +299,54 @@ impl<'a> Solids<'a> {
             }
         };
         (errors.len() == before).then_some(solid)
+    }
+
+    /// The mesh of `mesh("FILE" [, UNIT])`, read once however many parts use
+    /// the file in the same unit.
+    fn mesh(
+        &mut self,
+        m: &MeshRef,
+        span: Span,
+        errors: &mut Vec<SemaError>,
+    ) -> Option<Arc<MeshSolid>> {
+        let unit = m.unit.map(|(u, _)| u);
+        let at = m.unit.map_or(m.file.span, |(_, s)| s);
+        let before = errors.len();
+        let scale = self
+            .units
+            .si(&Quantity::literal(1.0, unit, at), Kind::LENGTH, errors);
+        if errors.len() > before {
+            return None;
+        }
+        let path = match self.dir {
+            Some(dir) => dir.join(&m.file.value),
+            None => PathBuf::from(&m.file.value),
+        };
+        let key = (path.clone(), scale.to_bits());
+        if let Some(done) = self.meshes.get(&key) {
+            return Some(done.clone());
+        }
+        match crate::geom::stl::read(&path) {
+            Ok(mesh) => {
+                let solid = Arc::new(MeshSolid {
+                    file: m.file.value.clone(),
+                    mesh,
+                    scale,
+                    span,
+                });
+                self.meshes.insert(key, solid.clone());
+                Some(solid)
+            }
+            Err(e) => {
+                errors.push(SemaError::BadMesh {
+                    file: printer::string(&m.file.value),
+                    problem: e.to_string(),
+                    span: m.file.span,
+                    help: mesh_help(&e),
+                });
+                None
+            }
+        }
     }
 
     /// A length that must be positive, in metres.

@@ -155,6 +155,17 @@ pub enum CsgKind {
     },
     /// `linear(S, n: 4, step: (40, 0, 0))`, `polar(S, n: 6, r: 40)`.
     Pattern(Pattern),
+    /// `mesh("FILE.stl" [, UNIT])`: a solid read from an STL file.
+    Mesh(MeshRef),
+}
+
+/// `mesh("meshes/housing.stl", mm)`: the file (relative to the `.asm` file
+/// that names it) and the unit of its coordinates (else the program's length
+/// unit).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshRef {
+    pub file: StringLit,
+    pub unit: Option<(Unit, Span)>,
 }
 
 /// Copies of a solid: the union of `count` of them, placed by the pattern.

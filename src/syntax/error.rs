@@ -547,6 +547,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         placement => "`@`",
         primitive | primitive_name => "a primitive (`box`, `cylinder` or `prism`)",
         pattern | pattern_name => "a pattern (`linear` or `polar`)",
+        mesh | kw_mesh => "`mesh(\"FILE.stl\")`",
         kw_polar => "`polar`",
         argument => "an argument",
         polygon => "a polygon such as `[(0, 0), (10, 0), (0, 10)]`",

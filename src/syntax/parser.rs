@@ -689,6 +689,19 @@ impl Builder<'_> {
             )),
             Rule::csg => self.csg_deep(pair),
             Rule::pattern => self.pattern(pair),
+            Rule::mesh => {
+                let mut k = kids(pair);
+                let file = self.string(k.expect(Rule::string)?)?;
+                let unit = match k.optional(Rule::unit) {
+                    Some(u) => {
+                        let at = self.span(&u);
+                        Some((self.unit(u)?, at))
+                    }
+                    None => None,
+                };
+                let kind = CsgKind::Mesh(MeshRef { file, unit });
+                Ok((Csg { kind, span }, 1))
+            }
             _ => Err(unexpected(&pair, "an expression")),
         }
     }

@@ -476,6 +476,13 @@ pub fn direction(d: &Direction) -> String {
 fn csg_into(out: &mut String, csg: &Csg, context: u8) {
     match &csg.kind {
         CsgKind::Primitive(p) => out.push_str(&primitive(p)),
+        CsgKind::Mesh(m) => {
+            write!(out, "mesh({}", string(&m.file.value)).ok();
+            if let Some((unit, _)) = &m.unit {
+                write!(out, ", {unit}").ok();
+            }
+            out.push(')');
+        }
         CsgKind::Ref(name) => out.push_str(&name.name),
         CsgKind::Boolean { op, lhs, rhs } => {
             let prec = op.precedence();

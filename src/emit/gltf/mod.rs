@@ -16,7 +16,7 @@ pub use crate::geom::{mesh, stl};
 
 pub use links::{MAX_SCENE_TRIANGLES, MeshNotDrawn, bar_radius};
 
-use crate::geom::{Scene, Shape, Stack};
+use crate::geom::{Form, Scene, Shape, Stack};
 use crate::kin;
 use crate::sema::model::{Model, Part, PartId, RobotKind};
 use crate::traj::collide::bodies::{self, Frames, Mount};
@@ -85,38 +85,18 @@ impl Builder {
 
 /// The triangles of a stack: each slab's faces, outward.
 fn stack_mesh(stack: &Stack) -> (Vec<f32>, Vec<u32>) {
-    let (mut p, mut i): (Vec<f32>, Vec<u32>) = (Vec::new(), Vec::new());
-    let vertex = |p: &mut Vec<f32>, v: [f64; 3]| -> u32 {
-        p.extend(v.map(|c| c as f32));
-        (p.len() / 3 - 1) as u32
-    };
-    for slab in &stack.slabs {
-        for [a, b, c] in slab.region.triangles() {
-            for (z, flip) in [(slab.z1, false), (slab.z0, true)] {
-                let ids = [a, b, c].map(|q| vertex(&mut p, [q[0], q[1], z]));
-                if flip {
-                    i.extend([ids[0], ids[2], ids[1]]);
-                } else {
-                    i.extend(ids);
-                }
-            }
-        }
-        for outline in slab.region.polygons() {
-            for ring in std::iter::once(&outline.exterior).chain(&outline.holes) {
-                for w in ring.windows(2) {
-                    let (a, b) = (w[0], w[1]);
-                    let q = [
-                        vertex(&mut p, [a[0], a[1], slab.z0]),
-                        vertex(&mut p, [b[0], b[1], slab.z0]),
-                        vertex(&mut p, [b[0], b[1], slab.z1]),
-                        vertex(&mut p, [a[0], a[1], slab.z1]),
-                    ];
-                    i.extend([q[0], q[1], q[2], q[0], q[2], q[3]]);
-                }
-            }
-        }
-    }
-    (p, i)
+    triangles_mesh(stack.surface())
+}
+
+/// Triangles as flat positions (three corners each) and indices.
+fn triangles_mesh(triangles: impl IntoIterator<Item = [[f64; 3]; 3]>) -> (Vec<f32>, Vec<u32>) {
+    let positions: Vec<f32> = triangles
+        .into_iter()
+        .flatten()
+        .flat_map(|p| p.map(|c| c as f32))
+        .collect();
+    let indices = (0..(positions.len() / 3) as u32).collect();
+    (positions, indices)
 }
 
 /// A box `[0, x] × [−y/2, y/2] × [−z/2, z/2]` (a link along x).
@@ -172,6 +152,13 @@ struct Animated {
 impl Animated {
     fn mesh(&mut self, stack: &Stack, material: usize) -> usize {
         let (p, i) = stack_mesh(stack);
+        self.meshes.push(self.b.mesh(&p, &i, material));
+        self.meshes.len() - 1
+    }
+
+    /// A part's mesh: the triangles of its surface.
+    fn form_mesh(&mut self, form: &Form, material: usize) -> usize {
+        let (p, i) = triangles_mesh(form.surface());
         self.meshes.push(self.b.mesh(&p, &i, material));
         self.meshes.len() - 1
     }
@@ -253,7 +240,7 @@ pub fn glb_marked(
         input,
     };
     for (k, (part, shape)) in model.parts.iter().zip(&scene.shapes).enumerate() {
-        let mesh = a.mesh(&shape.local, k % PALETTE.len());
+        let mesh = a.form_mesh(&shape.local, k % PALETTE.len());
         let (translation, rotation) = part_track(trajectory, &samples, &tools, k, shape, part);
         let node = a.node(json!({"name": part.name, "mesh": mesh}));
         a.animate(node, translation, Some(rotation), None);

@@ -21,7 +21,7 @@ pub const MAX_COPIES: usize = 1_000;
 /// Expand every pattern in `csg`, innermost first.
 pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) {
     match &mut csg.kind {
-        CsgKind::Primitive(_) | CsgKind::Ref(_) => {}
+        CsgKind::Primitive(_) | CsgKind::Ref(_) | CsgKind::Mesh(_) => {}
         CsgKind::Boolean { lhs, rhs, .. } => {
             expand(lhs, errors);
             expand(rhs, errors);
@@ -58,7 +58,7 @@ pub(super) fn expand(csg: &mut Csg, errors: &mut Vec<SemaError>) {
 /// The nodes of a tree as written (a named solid counts one).
 fn nodes(c: &Csg) -> u64 {
     match &c.kind {
-        CsgKind::Primitive(_) | CsgKind::Ref(_) => 1,
+        CsgKind::Primitive(_) | CsgKind::Ref(_) | CsgKind::Mesh(_) => 1,
         CsgKind::Boolean { lhs, rhs, .. } => 1 + nodes(lhs) + nodes(rhs),
         CsgKind::Transformed { solid, .. } => 1 + nodes(solid),
         CsgKind::Pattern(p) => 1 + nodes(&p.solid),
@@ -206,6 +206,7 @@ mod tests {
             .collect(),
             vec!["P"],
             &units,
+            None,
         );
         resolver.resolve(&p.body, &mut errors).expect("resolves")
     }

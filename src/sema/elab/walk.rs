@@ -135,7 +135,7 @@ fn csg(c: &mut Csg, f: &mut dyn FnMut(&mut Quantity)) {
                 f(height);
             }
         },
-        CsgKind::Ref(_) => {}
+        CsgKind::Ref(_) | CsgKind::Mesh(_) => {}
         CsgKind::Boolean { lhs, rhs, .. } => {
             csg(lhs, f);
             csg(rhs, f);

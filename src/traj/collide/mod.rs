@@ -332,7 +332,7 @@ impl<'a> World<'a> {
         World {
             model,
             scene,
-            table: shapes::solid(&scene.table),
+            table: shapes::stack_solid(&scene.table),
             parts: scene
                 .shapes
                 .iter()

@@ -6,7 +6,8 @@
 //! compound of them is solid for parry's queries (a point inside the solid is
 //! inside a piece), unlike a surface mesh, which parry sees as a shell.
 
-use crate::geom::Stack;
+use crate::geom::body;
+use crate::geom::{Form, Stack};
 use crate::kin::Frame;
 use crate::sema::model::Pose;
 use nalgebra::{Translation3, UnitQuaternion, Vector3};
@@ -38,38 +39,19 @@ pub struct Solid {
     pub hull: SharedShape,
 }
 
-/// A solid as a compound of convex prisms in its own frame; `None` for an
-/// empty one (or one whose pieces are all degenerate). A slab whose polygons
-/// are all convex, without holes, is a prism per polygon (a disc, a box);
-/// any other is cut into triangles.
-pub fn solid(stack: &Stack) -> Option<Solid> {
-    let mut pieces: Vec<(Isometry<f64>, SharedShape)> = Vec::new();
-    let mut all: Vec<Point<f64>> = Vec::new();
-    let mut prism = |outline: &[[f64; 2]], z0: f64, z1: f64, all: &mut Vec<Point<f64>>| {
-        let points: Vec<Point<f64>> = [z0, z1]
-            .iter()
-            .flat_map(|&z| outline.iter().map(move |p| Point::new(p[0], p[1], z)))
-            .collect();
-        all.extend(&points);
-        if let Some(hull) = ConvexPolyhedron::from_convex_hull(&points) {
-            pieces.push((Isometry::identity(), SharedShape::new(hull)));
-        }
+/// A part's solid as a compound of its convex pieces in its own frame
+/// (a stack's slabs cut into convex prisms, [`body::prisms`]); `None` for
+/// an empty one (or one whose pieces are all degenerate). The hull is that
+/// of its surface's corners (a body's cylinder within the chord tolerance).
+pub fn solid(form: &Form) -> Option<Solid> {
+    let pieces: Vec<(Isometry<f64>, SharedShape)> = match form {
+        Form::Prisms(stack) => body::prisms(stack)
+            .into_iter()
+            .map(|p| (Isometry::identity(), p))
+            .collect(),
+        Form::Body(b) => b.pieces().map(|(at, s)| (at, s.clone())).collect(),
     };
-    for s in &stack.slabs {
-        let outlines = s.region.polygons();
-        if outlines
-            .iter()
-            .all(|o| o.holes.is_empty() && convex(&o.exterior))
-        {
-            for o in &outlines {
-                prism(&o.exterior, s.z0, s.z1, &mut all);
-            }
-        } else {
-            for t in s.region.triangles() {
-                prism(&t, s.z0, s.z1, &mut all);
-            }
-        }
-    }
+    let all: Vec<Point<f64>> = form.surface().iter().flatten().map(|&p| p.into()).collect();
     let hull = ConvexPolyhedron::from_convex_hull(&all)?;
     (!pieces.is_empty()).then(|| Solid {
         shape: SharedShape::new(Compound::new(pieces)),
@@ -77,23 +59,9 @@ pub fn solid(stack: &Stack) -> Option<Solid> {
     })
 }
 
-/// Whether a ring (closed or not) turns one way only.
-fn convex(ring: &[[f64; 2]]) -> bool {
-    let n = ring.len();
-    let mut sign = 0.0f64;
-    for i in 0..n {
-        let (a, b, c) = (ring[i], ring[(i + 1) % n], ring[(i + 2) % n]);
-        let cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
-        if cross.abs() < 1e-15 {
-            continue;
-        }
-        if sign == 0.0 {
-            sign = cross.signum();
-        } else if cross.signum() != sign {
-            return false;
-        }
-    }
-    true
+/// The table (a stack) as a solid.
+pub fn stack_solid(stack: &Stack) -> Option<Solid> {
+    solid(&Form::Prisms(stack.clone()))
 }
 
 /// An axis-aligned box of the given half extents, at `centre` of the frame
@@ -117,7 +85,7 @@ mod tests {
 
     #[test]
     fn a_prism_is_solid_inside_and_measured_outside() {
-        let shape = solid(&plate()).expect("a plate has pieces").shape;
+        let shape = stack_solid(&plate()).expect("a plate has pieces").shape;
         // A small ball in the middle of the plate touches it (distance 0);
         // one 50 mm above its top is 50 mm away.
         let ball = SharedShape::ball(0.001);
@@ -140,7 +108,7 @@ mod tests {
             0.0,
             0.01,
         );
-        let shape = solid(&holed).expect("pieces").shape;
+        let shape = stack_solid(&holed).expect("pieces").shape;
         let ball = SharedShape::ball(0.005);
         let d = query::distance(
             &Isometry::identity(),
@@ -169,6 +137,6 @@ mod tests {
 
     #[test]
     fn nothing_is_no_shape() {
-        assert!(solid(&Stack::default()).is_none());
+        assert!(stack_solid(&Stack::default()).is_none());
     }
 }

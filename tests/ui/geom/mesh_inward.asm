@@ -1,9 +1,10 @@
 // asmc check
+// A tetrahedron whose every face winds inward.
 units mm deg
 
 part P1 = box(40, 40, 20)
 part P2 = box(40, 40, 20)
-part P3 = box(120, 10, 40) @ rotate(x: 90) @ translate(0, 40, 0)
+part P3 = mesh("meshes/inward.stl")
 
 workcell Cell {
   table Table = box(1200, 1200, 20) @ translate(-600, -600, -20)
