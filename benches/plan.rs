@@ -73,10 +73,11 @@ fn memo_count(
 /// A `g` × `g` grid of towers 100 mm apart, each a base and a top on it; the
 /// top of every other tower is pushed in along −x, so that its sweep crosses
 /// the rest of its row, where every top taught after it must come after it.
-fn towers(g: usize) -> String {
+/// `top` is the tops' solid: `box(40, 40, 20)`, or the same box as a
+/// parry3d body (laid down by a quarter turn about x).
+fn towers(g: usize, top: &str) -> String {
     let side = 200 * g + 400;
-    let mut text =
-        String::from("units mm deg\n\nsolid Base = box(60, 60, 20)\nsolid Top = box(40, 40, 20)\n");
+    let mut text = format!("units mm deg\n\nsolid Base = box(60, 60, 20)\nsolid Top = {top}\n");
     let mut parts = String::new();
     let mut stocks = String::new();
     let mut tasks = String::new();
@@ -103,12 +104,21 @@ fn towers(g: usize) -> String {
     text
 }
 
+const PRISM_TOP: &str = "box(40, 40, 20)";
+const BODY_TOP: &str = "box(40, 20, 40) @ rotate(x: 90) @ translate(0, 40, 0)";
+
 /// The planner's pair tests (IM and CM, no counting) under both rules, side
-/// by side (the best of 3).
+/// by side (the best of 3), on tops that are prisms and on tops that are
+/// bodies (parry3d's queries against the bases' prisms).
 fn blocking() {
     use asmc::plan::{Rule, matrices_by};
-    for g in [22usize, 71] {
-        let text = towers(g);
+    for (g, top, what) in [
+        (22usize, PRISM_TOP, "prisms"),
+        (71, PRISM_TOP, "prisms"),
+        (22, BODY_TOP, "body tops"),
+        (71, BODY_TOP, "body tops"),
+    ] {
+        let text = towers(g, top);
         let checked = asmc::check(&asmc::diagnostics::SourceFile::new("towers.asm", text));
         assert!(
             checked.diagnostics.is_empty(),
@@ -124,7 +134,7 @@ fn blocking() {
             checked.model.expect("a model"),
             checked.scene.expect("a scene"),
         );
-        let mut line = format!("{} parts:", model.parts.len());
+        let mut line = format!("{} parts ({what}):", model.parts.len());
         for rule in [Rule::Footprints, Rule::Blocking] {
             let mut best = f64::INFINITY;
             let mut constraints = 0;

@@ -353,3 +353,71 @@ fn the_example_checks_and_the_collar_must_follow_the_shaft() {
         "the collar is beside the shaft in plan: the thesis' rule misses it"
     );
 }
+
+mod against_the_prisms {
+    //! The parry3d queries (bodies) against the exact slab queries (stacks),
+    //! on random pairs of boxes at whole millimetres, so that faces touch
+    //! exactly: both must say the same about overlap, resting contact, the
+    //! gap below, and blocking along each of the six directions.
+    use asmc::base::Dim;
+    use asmc::geom::body::Body;
+    use asmc::geom::form::{self, Form};
+    use asmc::geom::{Region, Stack};
+    use asmc::sema::model::Axis;
+    use proptest::prelude::*;
+
+    /// A box of whole millimetres: corner (x, y, z), size (w, d, h).
+    fn boxes() -> impl Strategy<Value = [i32; 6]> {
+        (0..6i32, 0..6i32, 0..6i32, 1..5i32, 1..5i32, 1..5i32)
+            .prop_map(|(x, y, z, w, d, h)| [x, y, z, w, d, h])
+    }
+
+    fn stack(b: [i32; 6]) -> Stack {
+        let mm = |v: i32| v as f64 * 1e-3;
+        Stack::prism(Region::rectangle(mm(b[3]), mm(b[4])), 0.0, mm(b[5])).translated([
+            mm(b[0]),
+            mm(b[1]),
+            mm(b[2]),
+        ])
+    }
+
+    fn body(b: [i32; 6]) -> Form {
+        let mm = |v: i32| v as f64 * 1e-3;
+        Form::Body(Body::cuboid([mm(b[3]), mm(b[4]), mm(b[5])])).translated([
+            mm(b[0]),
+            mm(b[1]),
+            mm(b[2]),
+        ])
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(1000))]
+        #[test]
+        fn bodies_agree_with_stacks(a in boxes(), b in boxes()) {
+            let (sa, sb) = (Form::Prisms(stack(a)), Form::Prisms(stack(b)));
+            let (ba, bb) = (body(a), body(b));
+            prop_assert_eq!(form::overlap(&sa, &sb).is_some(), form::overlap(&ba, &bb).is_some());
+            prop_assert_eq!(form::overlap(&sa, &sb).is_some(), form::overlap(&sa, &bb).is_some());
+            prop_assert_eq!(form::contact(&sa, &sb).is_some(), form::contact(&ba, &bb).is_some());
+            // The gap below is measured between solids apart.
+            let gaps = (form::gap_below(&sa, &sb), form::gap_below(&ba, &bb));
+            match gaps {
+                _ if form::overlap(&sa, &sb).is_some() => {}
+                (Some(g), Some(h)) => prop_assert!((g - h).abs() < 1e-9, "{g} {h}"),
+                (None, None) => {}
+                // A box beside the other in plan, or under it.
+                (g, h) => prop_assert!(false, "{g:?} {h:?}"),
+            }
+            for dim in [Dim::X, Dim::Y, Dim::Z] {
+                for negative in [false, true] {
+                    let along = Axis { dim, negative };
+                    prop_assert_eq!(
+                        form::blocks_insertion(&sa, &sb, along),
+                        form::blocks_insertion(&ba, &bb, along),
+                        "{:?}", along
+                    );
+                }
+            }
+        }
+    }
+}

@@ -22,10 +22,6 @@ use std::sync::Arc;
 /// gap below it is a contact, an overlap below it is none.
 pub const BODY_TOLERANCE: f64 = 1e-7;
 
-/// A contact supports the solid above it where the surface under it faces
-/// up within 45° of vertical (the normal's z at least cos 45°).
-pub const SUPPORT_COSINE: f64 = std::f64::consts::FRAC_1_SQRT_2;
-
 /// A convex piece of a body, placed in the body's frame.
 #[derive(Clone)]
 pub struct Piece {
@@ -279,50 +275,104 @@ fn near(a: &Aabb, b: &Aabb, margin: f64) -> bool {
     (0..3).all(|k| a.min[k] - margin <= b.max[k] && b.min[k] - margin <= a.max[k])
 }
 
-/// The deepest overlap of two solids (m), if deeper than [`BODY_TOLERANCE`].
+/// Whether two convex pieces overlap deeper than [`BODY_TOLERANCE`]: they
+/// still meet with the first moved by the tolerance along each axis and
+/// each diagonal, either way (a boolean GJK test each, robust where faces
+/// are flush; EPA's depths are not, between boxes sharing a face's plane).
+fn penetrates(a: Placed<'_>, b: Placed<'_>) -> bool {
+    let meets = |offset: Vector3<f64>| {
+        let moved =
+            Isometry::from_parts(Translation3::from(offset), UnitQuaternion::identity()) * a.0;
+        query::intersection_test(&moved, a.1, b.0, b.1).unwrap_or(false)
+    };
+    let s = BODY_TOLERANCE;
+    let d = BODY_TOLERANCE / 3f64.sqrt();
+    let axes = (0..3).flat_map(|k| {
+        [s, -s].map(|v| {
+            let mut o = Vector3::zeros();
+            o[k] = v;
+            o
+        })
+    });
+    let diagonals = (0..8).map(|m: u32| {
+        Vector3::new(
+            if m & 1 == 0 { d } else { -d },
+            if m & 2 == 0 { d } else { -d },
+            if m & 4 == 0 { d } else { -d },
+        )
+    });
+    axes.chain(diagonals).all(meets)
+}
+
+/// The deepest overlap of two solids (m), if deeper than [`BODY_TOLERANCE`]
+/// ([`penetrates`]); the depth is EPA's where it measures one, else the
+/// tolerance.
 pub fn overlap_depth(a: &Form, b: &Form) -> Option<f64> {
     let (pa, pb) = (pieces_of(a), pieces_of(b));
     let mut deepest: Option<f64> = None;
     for (ia, sa, ba) in &pa {
         for (ib, sb, _) in pb.iter().filter(|(_, _, bb)| near(ba, bb, 0.0)) {
-            if let Ok(Some(c)) = query::contact(ia, &**sa, ib, &**sb, 0.0)
-                && -c.dist > BODY_TOLERANCE
-            {
-                deepest = Some(deepest.map_or(-c.dist, |d: f64| d.max(-c.dist)));
+            if !penetrates((ia, &**sa), (ib, &**sb)) {
+                continue;
             }
+            let depth = match query::contact(ia, &**sa, ib, &**sb, 0.0) {
+                Ok(Some(c)) => (-c.dist).max(BODY_TOLERANCE),
+                _ => BODY_TOLERANCE,
+            };
+            deepest = Some(deepest.map_or(depth, |d: f64| d.max(depth)));
         }
     }
     deepest
 }
 
-/// Where `upper` rests on `lower`: a point where they touch (within
-/// [`BODY_TOLERANCE`]) and `lower`'s surface faces up ([`SUPPORT_COSINE`]).
+/// Whether two boxes overlap in plan by more than [`BODY_TOLERANCE`] both
+/// ways: one piece over the other, not beside it (as faces of stacks must
+/// share area, not an edge).
+fn over(a: &Aabb, b: &Aabb) -> bool {
+    (0..2).all(|k| a.min[k] + BODY_TOLERANCE < b.max[k] && b.min[k] + BODY_TOLERANCE < a.max[k])
+}
+
+/// Where `upper` rests on `lower`: two of their pieces, one over the other
+/// ([`over`]), that do not overlap but would, deeper than the tolerance, if
+/// the upper one sank by twice [`BODY_TOLERANCE`]: the lower one bears it
+/// (its surface there faces up within 60° of vertical; a side contact, a
+/// tight pin's wall, a touch at an edge beside it do not). The point given
+/// is where parry finds them nearest.
 pub fn resting_contact(upper: &Form, lower: &Form) -> Option<[f64; 3]> {
     let (pu, pl) = (pieces_of(upper), pieces_of(lower));
     for (il, sl, bl) in &pl {
-        for (iu, su, _) in pu.iter().filter(|(_, _, bu)| near(bu, bl, BODY_TOLERANCE)) {
-            if let Ok(Some(c)) = query::contact(il, &**sl, iu, &**su, BODY_TOLERANCE)
-                && c.dist.abs() <= BODY_TOLERANCE
-                && c.normal1.z >= SUPPORT_COSINE
-            {
-                return Some([c.point1.x, c.point1.y, c.point1.z]);
+        for (iu, su, bu) in pu
+            .iter()
+            .filter(|(_, _, bu)| near(bu, bl, BODY_TOLERANCE) && over(bu, bl))
+        {
+            let sunk = sunk(iu);
+            if penetrates((&sunk, &**su), (il, &**sl)) && !penetrates((iu, &**su), (il, &**sl)) {
+                return Some(match query::contact(il, &**sl, iu, &**su, BODY_TOLERANCE) {
+                    Ok(Some(c)) => c.point1.into(),
+                    _ => [0, 1, 2]
+                        .map(|k| 0.5 * (bl.min[k].max(bu.min[k]) + bl.max[k].min(bu.max[k]))),
+                });
             }
         }
     }
     None
 }
 
-/// How far `upper` would fall straight down before it meets `lower`, if it
-/// is above some of it.
+/// A piece moved down by twice [`BODY_TOLERANCE`].
+fn sunk(at: &Isometry<f64>) -> Isometry<f64> {
+    Isometry::translation(0.0, 0.0, -2.0 * BODY_TOLERANCE) * at
+}
+
+/// How far `upper` would fall straight down before it meets `lower`, if
+/// some piece of it is over one of `lower`'s ([`over`]).
 pub fn gap_below(upper: &Form, lower: &Form) -> Option<f64> {
     let (pu, pl) = (pieces_of(upper), pieces_of(lower));
     let down = Vector3::new(0.0, 0.0, -1.0);
     let mut best: Option<f64> = None;
     for (iu, su, bu) in &pu {
         for (il, sl, bl) in &pl {
-            let under = bl.min[2] <= bu.max[2]
-                && (0..2).all(|k| bl.min[k] <= bu.max[k] && bu.min[k] <= bl.max[k]);
-            if !under {
+            let above = bl.min[2] >= bu.max[2] - BODY_TOLERANCE;
+            if above || !over(bu, bl) || penetrates((iu, &**su), (il, &**sl)) {
                 continue;
             }
             let options = ShapeCastOptions {
@@ -331,8 +381,18 @@ pub fn gap_below(upper: &Form, lower: &Form) -> Option<f64> {
                 stop_at_penetration: false,
                 compute_impact_geometry_on_penetration: false,
             };
+            // Touching and over it: a gap of nothing (the cast may not
+            // report a contact it starts in).
+            if penetrates((&sunk(iu), &**su), (il, &**sl)) {
+                best = Some(0.0);
+                continue;
+            }
             let zero = Vector3::zeros();
-            if let Ok(Some(hit)) = query::cast_shapes(iu, &down, &**su, il, &zero, &**sl, options) {
+            // A touch it starts in and moves away from is no gap (the
+            // touch it would sink into was found above).
+            if let Ok(Some(hit)) = query::cast_shapes(iu, &down, &**su, il, &zero, &**sl, options)
+                && hit.time_of_impact > BODY_TOLERANCE
+            {
                 let t = hit.time_of_impact;
                 best = Some(best.map_or(t, |b: f64| b.min(t)));
             }
@@ -405,16 +465,17 @@ fn piece_blocks(moving: Placed<'_>, fixed: Placed<'_>, d: Vector3<f64>, reach: f
     if t_in >= -BODY_TOLERANCE {
         return false;
     }
-    // Back from beyond the far side: where they part.
+    // Back from beyond the far side (which may be short of the pose): where
+    // they part.
     let far = from(reach);
-    let t_out = match query::cast_shapes(&far, &(-d), shape, fixed_at, &zero, fixed_shape, options)
-    {
+    let back = ShapeCastOptions {
+        max_time_of_impact: 2.0 * reach,
+        ..options
+    };
+    let t_out = match query::cast_shapes(&far, &(-d), shape, fixed_at, &zero, fixed_shape, back) {
         Ok(Some(exit)) => (reach - exit.time_of_impact).min(0.0),
         _ => 0.0,
     };
     let mid = from(0.5 * (t_in + t_out));
-    matches!(
-        query::contact(&mid, shape, fixed_at, fixed_shape, 0.0),
-        Ok(Some(c)) if -c.dist > BODY_TOLERANCE
-    )
+    penetrates((&mid, shape), (fixed_at, fixed_shape))
 }
