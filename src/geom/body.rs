@@ -305,7 +305,7 @@ fn penetrates(a: Placed<'_>, b: Placed<'_>) -> bool {
 }
 
 /// The deepest overlap of two solids (m), if deeper than [`BODY_TOLERANCE`]
-/// ([`penetrates`]); the depth is EPA's where it measures one, else the
+/// (`penetrates`); the depth is EPA's where it measures one, else the
 /// tolerance.
 pub fn overlap_depth(a: &Form, b: &Form) -> Option<f64> {
     let (pa, pb) = (pieces_of(a), pieces_of(b));
@@ -333,7 +333,7 @@ fn over(a: &Aabb, b: &Aabb) -> bool {
 }
 
 /// Where `upper` rests on `lower`: two of their pieces, one over the other
-/// ([`over`]), that do not overlap but would, deeper than the tolerance, if
+/// (`over`), that do not overlap but would, deeper than the tolerance, if
 /// the upper one sank by twice [`BODY_TOLERANCE`]: the lower one bears it
 /// (its surface there faces up within 60° of vertical; a side contact, a
 /// tight pin's wall, a touch at an edge beside it do not). The point given
@@ -364,7 +364,7 @@ fn sunk(at: &Isometry<f64>) -> Isometry<f64> {
 }
 
 /// How far `upper` would fall straight down before it meets `lower`, if
-/// some piece of it is over one of `lower`'s ([`over`]).
+/// some piece of it is over one of `lower`'s (`over`).
 pub fn gap_below(upper: &Form, lower: &Form) -> Option<f64> {
     let (pu, pl) = (pieces_of(upper), pieces_of(lower));
     let down = Vector3::new(0.0, 0.0, -1.0);
