@@ -249,6 +249,14 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
+/// The model and scene of the program at `path`, which must check clean.
+fn checked(path: &Path, text: &str) -> (asmc::sema::Model, asmc::geom::Scene) {
+    let c = asmc::check(&SourceFile::new(path.display().to_string(), text));
+    let messages: Vec<String> = c.diagnostics.iter().map(|d| d.to_string()).collect();
+    assert!(messages.is_empty(), "{messages:?}");
+    (c.model.expect("a model"), c.scene.expect("a scene"))
+}
+
 /// The diagnostics' codes of a program in `dir`.
 fn codes(dir: &Path, text: &str) -> Vec<String> {
     let path = dir.join("program.asm");
@@ -269,17 +277,7 @@ fn a_mesh_of_a_box_plans_and_checks_as_the_box() {
     let meshed = SAMPLE4.replace("part P1 = box(40, 40, 20)", "part P1 = mesh(\"p1.stl\")");
     assert_ne!(meshed, SAMPLE4);
     let plan = |text: &str| {
-        let path = dir.join("program.asm");
-        let c = asmc::check(&SourceFile::new(path.display().to_string(), text));
-        assert!(
-            c.diagnostics.is_empty(),
-            "{:?}",
-            c.diagnostics
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-        );
-        let (model, scene) = (c.model.expect("model"), c.scene.expect("scene"));
+        let (model, scene) = checked(&dir.join("program.asm"), text);
         let (plan, _) = asmc::plan::plan(&model, &scene).expect("plans");
         (plan.sequence_count().map(|c| c.to_string()), plan.matrices)
     };
@@ -299,30 +297,11 @@ fn a_mesh_of_a_box_plans_and_checks_as_the_box() {
     assert_eq!(codes(&dir, &sunk(&meshed)), ["asmc::E0204", "asmc::E0201"]);
 }
 
-/// The shipped example, its meshes, and the order it is taught in.
-fn example(order: Option<&str>) -> String {
-    let text =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/meshes.asm"))
-            .expect("examples/meshes.asm");
-    match order {
-        None => text,
-        Some(o) => o.to_string() + &text,
-    }
-}
-
 #[test]
 fn the_example_checks_and_the_collar_must_follow_the_shaft() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/meshes.asm");
-    let c = asmc::check(&SourceFile::new(path.display().to_string(), example(None)));
-    assert!(
-        c.diagnostics.is_empty(),
-        "{:?}",
-        c.diagnostics
-            .iter()
-            .map(|d| d.to_string())
-            .collect::<Vec<_>>()
-    );
-    let (model, scene) = (c.model.expect("model"), c.scene.expect("scene"));
+    let text = std::fs::read_to_string(&path).expect("examples/meshes.asm");
+    let (model, scene) = checked(&path, &text);
     // The bracket and the housing are exact prisms, the shaft a body.
     let kinds: Vec<&str> = scene
         .parts
