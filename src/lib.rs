@@ -15,6 +15,7 @@ pub mod geom;
 pub mod include;
 pub mod io;
 pub mod kin;
+pub mod lsp;
 pub mod plan;
 pub mod reseq;
 pub mod sema;

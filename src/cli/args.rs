@@ -154,6 +154,21 @@ pub enum Command {
         #[arg(short, long, value_name = "DIR")]
         output: std::path::PathBuf,
     },
+    /// Serve the Language Server Protocol on standard input and output.
+    ///
+    /// For editors: diagnostics as you type (the checker's at once, the
+    /// planner's and the compiler's from the background), formatting, hover,
+    /// go to definition, references, rename, completion and the outline.
+    /// `editors/vscode/` is a client.
+    Lsp,
+    /// Print a shell's completion script for `asmc` on standard output.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page of `asmc` (roff) on standard output.
+    Man,
     /// Print a program in canonical form.
     ///
     /// Without options, prints the canonical form on standard output.

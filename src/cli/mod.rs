@@ -32,6 +32,15 @@ use std::process::ExitCode;
 pub fn run(command: Command) -> ExitCode {
     match command {
         Command::Check { file, format } => check::check(&file, format),
+        Command::Lsp => crate::lsp::run(),
+        Command::Completions { shell } => generated(|out| {
+            let mut cli = <Cli as clap::CommandFactory>::command();
+            clap_complete::generate(shell, &mut cli, "asmc", out);
+            Ok(())
+        }),
+        Command::Man => generated(|out| {
+            clap_mangen::Man::new(<Cli as clap::CommandFactory>::command()).render(out)
+        }),
         Command::Fmt { file, check, write } => fmt::fmt(&file, check, write),
         Command::Render { file, output } => render::render(&file, &output),
         Command::Sop { file, best } => sop::sop(&file, best),
@@ -96,6 +105,14 @@ pub fn run(command: Command) -> ExitCode {
                 dot,
             },
         ),
+    }
+}
+
+/// Text generated from the command line's own definition, on standard output.
+fn generated(write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>) -> ExitCode {
+    match console::to_stdout(write) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(code) => code,
     }
 }
 

@@ -38,6 +38,21 @@ pub(crate) fn is_trivia(rule: Rule) -> bool {
     TRIVIA[rule as usize]
 }
 
+/// The reserved words, from the grammar's `kw_*` rules, in order.
+pub(crate) fn keywords() -> Vec<String> {
+    let mut words: Vec<String> = Rule::all_rules()
+        .iter()
+        .filter_map(|r| format!("{r:?}").strip_prefix("kw_").map(str::to_string))
+        .collect();
+    words.sort();
+    words
+}
+
+/// Whether `word` can name something: the grammar's `ident`, whole.
+pub(crate) fn is_name(word: &str) -> bool {
+    AsmParser::parse(Rule::ident, word).is_ok_and(|pairs| pairs.as_str() == word)
+}
+
 /// Whether `word` is a reserved keyword, by the grammar's own `keyword` rule.
 pub(crate) fn is_keyword(word: &str) -> bool {
     AsmParser::parse(Rule::keyword, word).is_ok_and(|pairs| pairs.as_str() == word)
@@ -60,10 +75,7 @@ mod tests {
             .expect("closed")
             .split_whitespace()
             .collect();
-        let rules: std::collections::BTreeSet<String> = Rule::all_rules()
-            .iter()
-            .filter_map(|r| format!("{r:?}").strip_prefix("kw_").map(str::to_string))
-            .collect();
+        let rules: std::collections::BTreeSet<String> = keywords().into_iter().collect();
         let listed_owned: std::collections::BTreeSet<String> =
             listed.iter().map(|w| w.to_string()).collect();
         assert_eq!(listed_owned, rules);

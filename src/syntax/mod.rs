@@ -11,7 +11,7 @@ mod blocks;
 mod children;
 mod comments;
 pub(crate) mod error;
-mod grammar;
+pub(crate) mod grammar;
 mod limits;
 mod parser;
 pub(crate) mod printer;

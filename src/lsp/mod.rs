@@ -1,0 +1,767 @@
+//! `asmc lsp`: a Language Server Protocol server over standard input and
+//! output (the `lsp-server` and `lsp-types` crates: a synchronous loop with
+//! no async runtime, as the checker itself is synchronous and fast).
+//!
+//! - Diagnostics on open and on every change: the checker's (syntax,
+//!   semantics, geometry: E00xx–E02xx) at once, then the planner's (E04xx)
+//!   and the compiler's (E03xx) from a background thread, published with the
+//!   first ones when they are done if the document has not changed since:
+//!   typing never waits on them.
+//! - Formatting (the canonical printer), hover (a quantity in SI and in the
+//!   file's units; a part's volume, footprint area, supports and the parts
+//!   that must come before it), definition, references, rename, completion
+//!   (keywords, declared names, units) and the outline (document symbols).
+//!
+//! Documents are synchronised whole (`TextDocumentSyncKind::FULL`); a
+//! document's path, taken from its `file:` URI, is where its includes and
+//! meshes are found.
+
+pub mod index;
+
+use crate::diagnostics::{self, BoxedDiagnostic, SourceFile};
+use index::{Kind, Occurrence};
+use lsp_server::{Connection, ErrorCode, Message, Notification, Request, Response};
+use lsp_types::{
+    CompletionItem, CompletionItemKind, CompletionOptions, CompletionParams, CompletionResponse,
+    Diagnostic, DiagnosticRelatedInformation, DiagnosticSeverity, DidChangeTextDocumentParams,
+    DidCloseTextDocumentParams, DidOpenTextDocumentParams, DocumentFormattingParams,
+    DocumentSymbolParams, DocumentSymbolResponse, GotoDefinitionParams, GotoDefinitionResponse,
+    Hover, HoverContents, HoverParams, HoverProviderCapability, Location, MarkupContent,
+    MarkupKind, NumberOrString, OneOf, Position, PublishDiagnosticsParams, Range, ReferenceParams,
+    RenameParams, ServerCapabilities, SymbolInformation, SymbolKind, TextDocumentSyncCapability,
+    TextDocumentSyncKind, TextEdit, Uri, WorkspaceEdit,
+};
+use std::collections::HashMap;
+use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
+
+/// Run the server until the client says `exit`.
+pub fn run() -> ExitCode {
+    let (connection, threads) = Connection::stdio();
+    let capabilities = ServerCapabilities {
+        text_document_sync: Some(TextDocumentSyncCapability::Kind(TextDocumentSyncKind::FULL)),
+        hover_provider: Some(HoverProviderCapability::Simple(true)),
+        definition_provider: Some(OneOf::Left(true)),
+        references_provider: Some(OneOf::Left(true)),
+        rename_provider: Some(OneOf::Left(true)),
+        document_formatting_provider: Some(OneOf::Left(true)),
+        document_symbol_provider: Some(OneOf::Left(true)),
+        completion_provider: Some(CompletionOptions::default()),
+        ..ServerCapabilities::default()
+    };
+    let Ok(capabilities) = serde_json::to_value(capabilities) else {
+        return ExitCode::FAILURE;
+    };
+    if connection.initialize(capabilities).is_err() {
+        return ExitCode::FAILURE;
+    }
+    let mut server = Server {
+        connection: &connection,
+        docs: HashMap::new(),
+        shared: Arc::new(Mutex::new(HashMap::new())),
+    };
+    let clean = server.serve();
+    drop(connection);
+    let joined = threads.join().is_ok();
+    if clean && joined {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
+
+/// An open document.
+struct Doc {
+    text: String,
+    version: i32,
+    /// Its names, from the last text that parsed.
+    index: Vec<Occurrence>,
+    /// What hover says of each part, from the last text that checked.
+    parts: HashMap<String, PartFacts>,
+    lines: Lines,
+}
+
+/// What the checker knows of a part.
+#[derive(Clone, Default)]
+struct PartFacts {
+    volume: f64,
+    footprint: f64,
+    supports: Vec<String>,
+    prisms: bool,
+}
+
+/// What the background thread found, by URI: the version it is of, and each
+/// part's predecessors in the plan.
+type Shared = Arc<Mutex<HashMap<String, Background>>>;
+
+struct Background {
+    version: i32,
+    before: HashMap<String, Vec<String>>,
+}
+
+struct Server<'c> {
+    connection: &'c Connection,
+    docs: HashMap<String, Doc>,
+    shared: Shared,
+}
+
+impl Server<'_> {
+    /// The message loop; `false` if the connection broke.
+    fn serve(&mut self) -> bool {
+        while let Ok(message) = self.connection.receiver.recv() {
+            match message {
+                Message::Request(request) => {
+                    match self.connection.handle_shutdown(&request) {
+                        Ok(true) => return true,
+                        Ok(false) => {}
+                        Err(_) => return false,
+                    }
+                    let response = self.request(request);
+                    if self.connection.sender.send(response.into()).is_err() {
+                        return false;
+                    }
+                }
+                Message::Notification(n) => self.notification(n),
+                Message::Response(_) => {}
+            }
+        }
+        false
+    }
+
+    fn notification(&mut self, n: Notification) {
+        match n.method.as_str() {
+            "textDocument/didOpen" => {
+                if let Ok(p) = serde_json::from_value::<DidOpenTextDocumentParams>(n.params) {
+                    let d = p.text_document;
+                    self.update(d.uri, d.version, d.text);
+                }
+            }
+            "textDocument/didChange" => {
+                if let Ok(mut p) = serde_json::from_value::<DidChangeTextDocumentParams>(n.params)
+                    && let Some(change) = p.content_changes.pop()
+                {
+                    self.update(p.text_document.uri, p.text_document.version, change.text);
+                }
+            }
+            "textDocument/didClose" => {
+                if let Ok(p) = serde_json::from_value::<DidCloseTextDocumentParams>(n.params) {
+                    let key = p.text_document.uri.as_str().to_string();
+                    self.docs.remove(&key);
+                    if let Ok(mut shared) = self.shared.lock() {
+                        shared.remove(&key);
+                    }
+                    self.publish(&p.text_document.uri, Vec::new(), None);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// A new text: check it, publish what the checker says, and start the
+    /// planner and the compiler on it in the background.
+    fn update(&mut self, uri: Uri, version: i32, text: String) {
+        let key = uri.as_str().to_string();
+        let name = path_of(&uri);
+        let file = SourceFile::new(name, text.clone());
+        let checked = crate::check(&file);
+        let lines = Lines::new(&text);
+        let quick = to_lsp(&file, &uri, &lines, &checked.diagnostics);
+        let old = self.docs.remove(&key);
+        let index = index::index(&text)
+            .or_else(|| old.as_ref().map(|d| d.index.clone()))
+            .unwrap_or_default();
+        let parts = match (&checked.model, &checked.scene) {
+            (Some(model), Some(scene)) => facts(model, scene),
+            _ => old.map(|d| d.parts).unwrap_or_default(),
+        };
+        self.publish(&uri, quick.clone(), Some(version));
+        let clean = checked.model.is_some() && !diagnostics::has_errors(&checked.diagnostics);
+        self.docs.insert(
+            key.clone(),
+            Doc {
+                text,
+                version,
+                index,
+                parts,
+                lines: lines.clone(),
+            },
+        );
+        if clean
+            && checked
+                .model
+                .as_ref()
+                .is_some_and(|m| !m.program.tasks.is_empty())
+        {
+            let (sender, shared) = (self.connection.sender.clone(), self.shared.clone());
+            std::thread::spawn(move || {
+                background(file, uri, version, lines, quick, sender, shared);
+            });
+        }
+    }
+
+    fn publish(&self, uri: &Uri, diagnostics: Vec<Diagnostic>, version: Option<i32>) {
+        publish(&self.connection.sender, uri, diagnostics, version);
+    }
+
+    fn request(&mut self, request: Request) -> Response {
+        let id = request.id.clone();
+        let result = match request.method.as_str() {
+            "textDocument/hover" => self.params(request).map(|p: HoverParams| {
+                json(self.hover(
+                    &p.text_document_position_params.text_document.uri,
+                    p.text_document_position_params.position,
+                ))
+            }),
+            "textDocument/definition" => self.params(request).map(|p: GotoDefinitionParams| {
+                let at = p.text_document_position_params;
+                json(self.definition(&at.text_document.uri, at.position))
+            }),
+            "textDocument/references" => self.params(request).map(|p: ReferenceParams| {
+                let at = p.text_document_position;
+                json(self.references(
+                    &at.text_document.uri,
+                    at.position,
+                    p.context.include_declaration,
+                ))
+            }),
+            "textDocument/rename" => match self.params(request) {
+                Ok(p) => {
+                    let p: RenameParams = p;
+                    let at = p.text_document_position;
+                    self.rename(&at.text_document.uri, at.position, &p.new_name)
+                        .map(json)
+                        .map_err(|message| (ErrorCode::InvalidParams, message))
+                }
+                Err(e) => Err(e),
+            },
+            "textDocument/formatting" => self
+                .params(request)
+                .map(|p: DocumentFormattingParams| json(self.format(&p.text_document.uri))),
+            "textDocument/completion" => self.params(request).map(|p: CompletionParams| {
+                json(self.complete(&p.text_document_position.text_document.uri))
+            }),
+            "textDocument/documentSymbol" => self
+                .params(request)
+                .map(|p: DocumentSymbolParams| json(self.symbols(&p.text_document.uri))),
+            method => Err((
+                ErrorCode::MethodNotFound,
+                format!("`{method}` is not served"),
+            )),
+        };
+        match result {
+            Ok(value) => Response::new_ok(id, value),
+            Err((code, message)) => Response::new_err(id, code as i32, message),
+        }
+    }
+
+    fn params<P: serde::de::DeserializeOwned>(
+        &self,
+        request: Request,
+    ) -> Result<P, (ErrorCode, String)> {
+        serde_json::from_value(request.params)
+            .map_err(|e| (ErrorCode::InvalidParams, e.to_string()))
+    }
+
+    fn doc(&self, uri: &Uri) -> Option<&Doc> {
+        self.docs.get(uri.as_str())
+    }
+
+    /// The name under the cursor.
+    fn occurrence(&self, uri: &Uri, position: Position) -> Option<(&Doc, &Occurrence)> {
+        let doc = self.doc(uri)?;
+        let offset = doc.lines.offset(&doc.text, position);
+        Some((doc, index::at(&doc.index, offset)?))
+    }
+
+    fn hover(&self, uri: &Uri, position: Position) -> Option<Hover> {
+        let doc = self.doc(uri)?;
+        let offset = doc.lines.offset(&doc.text, position);
+        let text = match index::at(&doc.index, offset) {
+            Some(o) => self.describe(uri, doc, o)?,
+            None => quantity_at(&doc.text, offset)?,
+        };
+        Some(Hover {
+            contents: HoverContents::Markup(MarkupContent {
+                kind: MarkupKind::Markdown,
+                value: text,
+            }),
+            range: None,
+        })
+    }
+
+    /// What hover says of a name.
+    fn describe(&self, uri: &Uri, doc: &Doc, o: &Occurrence) -> Option<String> {
+        let decl = index::declaration(&doc.index, &o.name)?;
+        let (kind, whole) = decl.declares?;
+        let line = doc.text[whole.0..whole.1].lines().next().unwrap_or("");
+        let mut out = format!(
+            "**{} `{}`**\n\n```asm\n{}\n```",
+            kind.word(),
+            o.name,
+            line.trim()
+        );
+        if kind == Kind::Part
+            && let Some(f) = doc.parts.get(&o.name)
+        {
+            out.push_str(&format!(
+                "\n\nvolume {} mm³, footprint {} mm² ({})",
+                crate::base::rounded(f.volume * 1e9, 3),
+                crate::base::rounded(f.footprint * 1e6, 3),
+                if f.prisms {
+                    "exact prisms"
+                } else {
+                    "a parry3d body"
+                }
+            ));
+            if !f.supports.is_empty() {
+                out.push_str(&format!("; rests on {}", f.supports.join(", ")));
+            }
+            let before = self.shared.lock().ok().and_then(|shared| {
+                shared
+                    .get(uri.as_str())
+                    .filter(|b| b.version == doc.version)
+                    .map(|b| b.before.get(&o.name).cloned().unwrap_or_default())
+            });
+            match before {
+                Some(b) if b.is_empty() => out.push_str("\n\nnothing must come before it"),
+                Some(b) => out.push_str(&format!("\n\nafter {}", b.join(", "))),
+                None => {}
+            }
+        }
+        Some(out)
+    }
+
+    fn definition(&self, uri: &Uri, position: Position) -> Option<GotoDefinitionResponse> {
+        let (doc, o) = self.occurrence(uri, position)?;
+        let decl = index::declaration(&doc.index, &o.name)?;
+        Some(GotoDefinitionResponse::Scalar(Location {
+            uri: uri.clone(),
+            range: doc.lines.range(&doc.text, decl.span),
+        }))
+    }
+
+    fn references(
+        &self,
+        uri: &Uri,
+        position: Position,
+        declaration: bool,
+    ) -> Option<Vec<Location>> {
+        let (doc, o) = self.occurrence(uri, position)?;
+        Some(
+            doc.index
+                .iter()
+                .filter(|r| r.name == o.name && (declaration || r.declares.is_none()))
+                .map(|r| Location {
+                    uri: uri.clone(),
+                    range: doc.lines.range(&doc.text, r.span),
+                })
+                .collect(),
+        )
+    }
+
+    fn rename(
+        &self,
+        uri: &Uri,
+        position: Position,
+        new_name: &str,
+    ) -> Result<Option<WorkspaceEdit>, String> {
+        let Some((doc, o)) = self.occurrence(uri, position) else {
+            return Ok(None);
+        };
+        let is_name = crate::syntax::grammar::is_name(new_name);
+        if !is_name {
+            return Err(format!(
+                "`{new_name}` is not a name: a letter or `_`, then letters, digits and `_`, not a keyword"
+            ));
+        }
+        if new_name != o.name && index::declaration(&doc.index, new_name).is_some() {
+            return Err(format!("`{new_name}` is already declared"));
+        }
+        let edits: Vec<TextEdit> = doc
+            .index
+            .iter()
+            .filter(|r| r.name == o.name)
+            .map(|r| TextEdit {
+                range: doc.lines.range(&doc.text, r.span),
+                new_text: new_name.to_string(),
+            })
+            .collect();
+        Ok(Some(WorkspaceEdit {
+            changes: Some(HashMap::from([(uri.clone(), edits)])),
+            ..WorkspaceEdit::default()
+        }))
+    }
+
+    fn format(&self, uri: &Uri) -> Option<Vec<TextEdit>> {
+        let doc = self.doc(uri)?;
+        let formatted = crate::format(&SourceFile::new(path_of(uri), doc.text.clone())).ok()?;
+        if formatted == doc.text {
+            return Some(Vec::new());
+        }
+        Some(vec![TextEdit {
+            range: doc.lines.range(&doc.text, (0, doc.text.len())),
+            new_text: formatted,
+        }])
+    }
+
+    fn complete(&self, uri: &Uri) -> CompletionResponse {
+        let mut items: Vec<CompletionItem> = crate::syntax::grammar::keywords()
+            .into_iter()
+            .map(|k| CompletionItem {
+                label: k,
+                kind: Some(CompletionItemKind::KEYWORD),
+                ..CompletionItem::default()
+            })
+            .collect();
+        items.extend(
+            ["mm", "cm", "m", "deg", "rad", "s", "ms"].map(|u| CompletionItem {
+                label: u.to_string(),
+                kind: Some(CompletionItemKind::UNIT),
+                ..CompletionItem::default()
+            }),
+        );
+        if let Some(doc) = self.doc(uri) {
+            let mut seen = std::collections::HashSet::new();
+            for o in doc.index.iter().filter(|o| o.declares.is_some()) {
+                if seen.insert(o.name.clone())
+                    && let Some((kind, _)) = o.declares
+                {
+                    items.push(CompletionItem {
+                        label: o.name.clone(),
+                        kind: Some(completion_kind(kind)),
+                        detail: Some(kind.word().to_string()),
+                        ..CompletionItem::default()
+                    });
+                }
+            }
+        }
+        CompletionResponse::Array(items)
+    }
+
+    #[allow(deprecated)] // `SymbolInformation::deprecated` must be written.
+    fn symbols(&self, uri: &Uri) -> Option<DocumentSymbolResponse> {
+        let doc = self.doc(uri)?;
+        let mut seen = std::collections::HashSet::new();
+        Some(DocumentSymbolResponse::Flat(
+            doc.index
+                .iter()
+                .filter_map(|o| o.declares.map(|(kind, whole)| (o, kind, whole)))
+                .filter(|(o, _, _)| seen.insert(o.name.clone()))
+                .map(|(o, kind, whole)| SymbolInformation {
+                    name: o.name.clone(),
+                    kind: symbol_kind(kind),
+                    tags: None,
+                    deprecated: None,
+                    location: Location {
+                        uri: uri.clone(),
+                        range: doc.lines.range(&doc.text, whole),
+                    },
+                    container_name: Some(kind.word().to_string()),
+                })
+                .collect(),
+        ))
+    }
+}
+
+fn json<T: serde::Serialize>(value: T) -> serde_json::Value {
+    serde_json::to_value(value).unwrap_or(serde_json::Value::Null)
+}
+
+/// The planner and the compiler on a clean program, and what they say
+/// published with the checker's diagnostics if the document is still at
+/// `version`; each part's predecessors kept for hover.
+fn background(
+    file: SourceFile,
+    uri: Uri,
+    version: i32,
+    lines: Lines,
+    quick: Vec<Diagnostic>,
+    sender: crossbeam_channel::Sender<Message>,
+    shared: Shared,
+) {
+    let mut before: HashMap<String, Vec<String>> = HashMap::new();
+    let slow = match crate::planned(&file) {
+        Ok((model, scene, plan, mut diags)) => {
+            for (i, p) in model.parts.iter().enumerate() {
+                // Every part before it, not only the direct ones.
+                let mut seen = vec![false; model.parts.len()];
+                let mut todo = plan.poset.preds[i].clone();
+                while let Some(j) = todo.pop() {
+                    if !std::mem::replace(&mut seen[j], true) {
+                        todo.extend(&plan.poset.preds[j]);
+                    }
+                }
+                let preds = (0..model.parts.len())
+                    .filter(|&j| seen[j])
+                    .map(|j| model.parts[j].name.clone())
+                    .collect();
+                before.insert(p.name.clone(), preds);
+            }
+            if let Err(errors) = crate::traj::lower(&model, &scene) {
+                diags.extend(diagnostics::boxed(errors));
+            }
+            diags
+        }
+        Err(diags) => diags,
+    };
+    let key = uri.as_str().to_string();
+    let Ok(mut shared) = shared.lock() else {
+        return;
+    };
+    let mut all = quick.clone();
+    // The checker's diagnostics are already among those of planning.
+    for d in to_lsp(&file, &uri, &lines, &slow) {
+        if !all.contains(&d) {
+            all.push(d);
+        }
+    }
+    shared.insert(key, Background { version, before });
+    drop(shared);
+    publish(&sender, &uri, all, Some(version));
+}
+
+fn publish(
+    sender: &crossbeam_channel::Sender<Message>,
+    uri: &Uri,
+    diagnostics: Vec<Diagnostic>,
+    version: Option<i32>,
+) {
+    let params = PublishDiagnosticsParams {
+        uri: uri.clone(),
+        diagnostics,
+        version,
+    };
+    let _ = sender.send(Message::Notification(Notification::new(
+        "textDocument/publishDiagnostics".into(),
+        params,
+    )));
+}
+
+/// The checker's diagnostics as the protocol's: those in an included file
+/// are shown at the top of the document, naming the file.
+fn to_lsp(
+    file: &SourceFile,
+    uri: &Uri,
+    lines: &Lines,
+    diags: &[BoxedDiagnostic],
+) -> Vec<Diagnostic> {
+    diagnostics::to_json(file, diags)
+        .into_iter()
+        .map(|d| {
+            let here = d.file == file.name;
+            let range = match d.span {
+                Some(span) if here => lines.range(&file.text, (span[0], span[1])),
+                _ => Range::default(),
+            };
+            let mut message = if here {
+                d.message
+            } else {
+                format!("{}: {}", d.file, d.message)
+            };
+            if let Some(help) = &d.help {
+                message.push_str(&format!("\nhelp: {help}"));
+            }
+            let related = d
+                .labels
+                .iter()
+                .filter(|_| here)
+                .filter_map(|l| {
+                    Some(DiagnosticRelatedInformation {
+                        location: Location {
+                            uri: uri.clone(),
+                            range: lines.range(&file.text, (l.span[0], l.span[1])),
+                        },
+                        message: l.message.clone()?,
+                    })
+                })
+                .collect::<Vec<_>>();
+            Diagnostic {
+                range,
+                severity: Some(match d.severity {
+                    "warning" => DiagnosticSeverity::WARNING,
+                    "advice" => DiagnosticSeverity::HINT,
+                    _ => DiagnosticSeverity::ERROR,
+                }),
+                code: d.code.map(NumberOrString::String),
+                source: Some("asmc".into()),
+                message,
+                related_information: (!related.is_empty()).then_some(related),
+                ..Diagnostic::default()
+            }
+        })
+        .collect()
+}
+
+/// What hover and the background need of each part.
+fn facts(model: &crate::sema::Model, scene: &crate::geom::Scene) -> HashMap<String, PartFacts> {
+    model
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let form = &scene.parts[i];
+            let supports = model
+                .program
+                .tasks
+                .get(i)
+                .map(|t| {
+                    t.placement
+                        .supports
+                        .iter()
+                        .map(|s| match s {
+                            crate::sema::model::Support::Table => model.table.name.clone(),
+                            crate::sema::model::Support::Part(q) => model.parts[q.0].name.clone(),
+                        })
+                        .collect()
+                })
+                .unwrap_or_default();
+            let facts = PartFacts {
+                volume: form.volume(),
+                footprint: scene.footprints[i].area(),
+                supports,
+                prisms: form.stack().is_some(),
+            };
+            (p.name.clone(), facts)
+        })
+        .collect()
+}
+
+/// A quantity written with its unit under the cursor, `12.5 mm`, in SI.
+fn quantity_at(text: &str, offset: usize) -> Option<String> {
+    use crate::syntax::grammar::{AsmParser, Rule};
+    use pest::Parser;
+    let mut found = None;
+    let mut stack: Vec<pest::iterators::Pair<'_, Rule>> =
+        AsmParser::parse(Rule::file, text).ok()?.collect();
+    while let Some(pair) = stack.pop() {
+        let span = pair.as_span();
+        if span.start() > offset || offset > span.end() {
+            continue;
+        }
+        if pair.as_rule() == Rule::literal {
+            found = Some(pair.clone());
+        }
+        stack.extend(pair.into_inner());
+    }
+    let mut parts = found?.into_inner();
+    let number: f64 = parts.next()?.as_str().parse().ok()?;
+    let unit = parts.next()?.as_str().to_string();
+    let (base, rate) = unit.split_once('/').unwrap_or((unit.as_str(), ""));
+    let (factor, si) = match base {
+        "mm" => (1e-3, "m"),
+        "cm" => (1e-2, "m"),
+        "m" => (1.0, "m"),
+        "deg" => (std::f64::consts::PI / 180.0, "rad"),
+        "rad" => (1.0, "rad"),
+        "s" => (1.0, "s"),
+        "ms" => (1e-3, "s"),
+        _ => return None,
+    };
+    let per = if rate.is_empty() {
+        String::new()
+    } else {
+        format!("/{rate}")
+    };
+    Some(format!(
+        "`{} {unit}` = {} {si}{per}",
+        crate::base::rounded(number, 9),
+        crate::base::rounded(number * factor, 12)
+    ))
+}
+
+fn completion_kind(kind: Kind) -> CompletionItemKind {
+    match kind {
+        Kind::Constant => CompletionItemKind::CONSTANT,
+        Kind::Frame => CompletionItemKind::VARIABLE,
+        Kind::Solid | Kind::Part => CompletionItemKind::CLASS,
+        Kind::Workcell | Kind::Program => CompletionItemKind::MODULE,
+        Kind::Table | Kind::Robot | Kind::Gripper => CompletionItemKind::STRUCT,
+        Kind::Joint => CompletionItemKind::FIELD,
+        Kind::Task => CompletionItemKind::FUNCTION,
+    }
+}
+
+fn symbol_kind(kind: Kind) -> SymbolKind {
+    match kind {
+        Kind::Constant => SymbolKind::CONSTANT,
+        Kind::Frame => SymbolKind::VARIABLE,
+        Kind::Solid | Kind::Part => SymbolKind::CLASS,
+        Kind::Workcell => SymbolKind::MODULE,
+        Kind::Program => SymbolKind::NAMESPACE,
+        Kind::Table | Kind::Robot | Kind::Gripper => SymbolKind::OBJECT,
+        Kind::Joint => SymbolKind::FIELD,
+        Kind::Task => SymbolKind::FUNCTION,
+    }
+}
+
+/// The path of a `file:` URI (percent escapes decoded), else the URI itself.
+fn path_of(uri: &Uri) -> String {
+    let s = uri.as_str();
+    let Some(rest) = s.strip_prefix("file://") else {
+        return s.to_string();
+    };
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%'
+            && let Some(hex) = rest.get(i + 1..i + 3)
+            && let Ok(b) = u8::from_str_radix(hex, 16)
+        {
+            out.push(b);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Where the lines of a text start, for the protocol's positions (lines and
+/// UTF-16 code units).
+#[derive(Clone)]
+struct Lines {
+    starts: Vec<usize>,
+}
+
+impl Lines {
+    fn new(text: &str) -> Lines {
+        let mut starts = vec![0];
+        starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        Lines { starts }
+    }
+
+    fn position(&self, text: &str, offset: usize) -> Position {
+        let offset = offset.min(text.len());
+        let line = self.starts.partition_point(|&s| s <= offset) - 1;
+        let start = self.starts[line];
+        let character = text
+            .get(start..offset)
+            .map_or(0, |s| s.encode_utf16().count());
+        Position::new(line as u32, character as u32)
+    }
+
+    fn range(&self, text: &str, span: (usize, usize)) -> Range {
+        Range::new(self.position(text, span.0), self.position(text, span.1))
+    }
+
+    fn offset(&self, text: &str, p: Position) -> usize {
+        let Some(&start) = self.starts.get(p.line as usize) else {
+            return text.len();
+        };
+        let end = self
+            .starts
+            .get(p.line as usize + 1)
+            .copied()
+            .unwrap_or(text.len());
+        let mut units = 0u32;
+        for (i, c) in text[start..end].char_indices() {
+            if units >= p.character {
+                return start + i;
+            }
+            units += c.len_utf16() as u32;
+        }
+        end.min(text.len())
+    }
+}
