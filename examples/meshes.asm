@@ -56,7 +56,7 @@ program Motor on Cell {
   AT5 "The shaft pushed along +x onto the cradle" {
     pick Shaft
     move Shaft to (190, 0, 100)
-    place Shaft on Cradle at (240, 0, 24) along +x
+    place Shaft on Cradle at (240, 0, 24) along x
   }
 
   AT6 "The collar behind the shaft" {

@@ -12,7 +12,7 @@ fn main() -> ExitCode {
     asmc::cli::report_panics();
     let worker = std::thread::Builder::new()
         .stack_size(512 << 20)
-        .spawn(move || asmc::cli::run(cli.command));
+        .spawn(move || asmc::cli::run(cli));
     match worker.map(|w| w.join()) {
         Ok(Ok(code)) => code,
         _ => ExitCode::from(101),

@@ -81,9 +81,62 @@ fn check_reports_unreadable_inputs() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("asmc::E0008"), "{stderr}");
     assert!(stderr.contains("no such file"), "{stderr}");
-    let out = asmc(&["check", "examples"], None);
+    // A directory without a program: a usage error.
+    let out = asmc(&["check", "src/cli"], None);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("has no `.asm` file"));
+}
+
+/// Many files and directories at once: each checked, the included cells
+/// through the programs that include them, a count at the end; JSON: one
+/// envelope with a line per file; `--deny warnings` fails on a warning.
+#[test]
+fn check_takes_many_files_and_directories() {
+    let out = asmc(
+        &["check", "examples", "tests/ui/geom/clean_bridge.asm"],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // 16 files below examples/, the two cells included by the others.
+    assert!(
+        stderr.ends_with("15 files checked: 15 passed, 0 failed (0 errors, 0 warnings)\n"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("cells/thesis.asm"), "{stderr}");
+    let out = asmc(
+        &[
+            "check",
+            "--format",
+            "json",
+            "examples/sample4.asm",
+            "tests/ui/sema/include_error_inside.asm",
+        ],
+        None,
+    );
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("it is a directory"));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(json["version"], 1);
+    assert_eq!(json["command"], "check");
+    assert_eq!(json["ok"], false);
+    assert_eq!(
+        json["files"][0],
+        serde_json::json!({"file": "examples/sample4.asm", "ok": true, "errors": 0, "warnings": 0})
+    );
+    assert_eq!(json["files"][1]["errors"], 1);
+    assert_eq!(json["diagnostics"][0]["code"], "asmc::E0101");
+    let warned = "units mm\nsolid Spare = box(1, 1, 1)\npart P1 = box(1, 1, 1)\n";
+    assert_eq!(asmc(&["check", "-"], Some(warned)).status.code(), Some(0));
+    let denied = asmc(&["check", "--deny", "warnings", "-"], Some(warned));
+    assert_eq!(denied.status.code(), Some(1));
+    assert!(!String::from_utf8_lossy(&denied.stderr).contains("ok"));
+    let json = asmc(
+        &["check", "--deny", "warnings", "--format", "json", "-"],
+        Some(warned),
+    );
+    let json: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    assert_eq!(json["ok"], false);
+    assert_eq!(json["diagnostics"][0]["code"], "asmc::W0170");
 }
 
 #[test]
@@ -92,7 +145,11 @@ fn check_json_gives_code_span_line_column_and_help() {
     let out = asmc(&["check", "--format", "json", "-"], Some(source));
     assert_eq!(out.status.code(), Some(1));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
-    let list = json.as_array().expect("an array");
+    assert_eq!(
+        (json["version"].as_u64(), json["ok"].as_bool()),
+        (Some(1), Some(false))
+    );
+    let list = json["diagnostics"].as_array().expect("an array");
     assert_eq!(list.len(), 1);
     let d = &list[0];
     assert_eq!(d["code"], "asmc::E0003");
@@ -104,7 +161,12 @@ fn check_json_gives_code_span_line_column_and_help() {
     assert!(d["help"].as_str().expect("help").contains("box(x, y, z)"));
     let clean = asmc(&["check", "--format", "json", "examples/sample4.asm"], None);
     assert_eq!(clean.status.code(), Some(0));
-    assert_eq!(String::from_utf8_lossy(&clean.stdout).trim(), "[]");
+    let clean: serde_json::Value = serde_json::from_slice(&clean.stdout).expect("valid JSON");
+    assert_eq!(
+        clean,
+        serde_json::json!({"version": 1, "command": "check", "ok": true, "diagnostics": [],
+            "files": [{"file": "examples/sample4.asm", "ok": true, "errors": 0, "warnings": 0}]})
+    );
 }
 
 #[test]
@@ -113,10 +175,12 @@ fn check_json_marks_warnings_and_exits_zero_on_warnings_alone() {
     let out = asmc(&["check", "--format", "json", "-"], Some(source));
     assert_eq!(out.status.code(), Some(0));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
-    assert_eq!(json[0]["code"], "asmc::W0170");
-    assert_eq!(json[0]["severity"], "warning");
-    assert_eq!(json[0]["line"], 2);
-    assert_eq!(json[0]["column"], 7);
+    assert_eq!(json["ok"], true);
+    let w = &json["diagnostics"][0];
+    assert_eq!(w["code"], "asmc::W0170");
+    assert_eq!(w["severity"], "warning");
+    assert_eq!(w["line"], 2);
+    assert_eq!(w["column"], 7);
 }
 
 #[test]
@@ -186,7 +250,10 @@ fn version_and_help() {
 fn plan_json_has_the_documented_shape() {
     let out = asmc(&["plan", "--format", "json", "examples/sample4.asm"], None);
     assert_eq!(out.status.code(), Some(0));
-    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let envelope: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(envelope["command"], "plan");
+    assert_eq!(envelope["ok"], true);
+    let json = &envelope["plan"];
     assert_eq!(json["parts"], serde_json::json!(["P1", "P2", "P3", "P4"]));
     assert_eq!(json["table"], "Table");
     assert_eq!(json["geometric_checks"], 6);
@@ -707,6 +774,7 @@ fn above_forty_parts_the_plan_gives_the_matrices_size_unless_asked() {
     );
     let json = asmc(&["plan", path, "--format", "json"], None);
     let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    let v = &v["plan"];
     assert!(v["im"].is_null() && v["cm"].is_null());
     assert_eq!(v["geometric_checks"], 820);
     // 41! sequences; the first three listed at once, no counting of the rest.
@@ -842,7 +910,7 @@ fn check_json_points_into_the_included_file() {
     );
     assert_eq!(out.status.code(), Some(1));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
-    let d = &json[0];
+    let d = &json["diagnostics"][0];
     assert_eq!(d["code"], "asmc::E0101");
     assert_eq!(d["file"], "tests/ui/sema/included/parts.asm");
     assert_eq!(
@@ -874,7 +942,12 @@ fn compile_reports_the_cycle_as_json() {
         None,
     );
     assert_eq!(run.status.code(), Some(0));
-    let report: serde_json::Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let envelope: serde_json::Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    assert_eq!(
+        (envelope["command"].as_str(), envelope["ok"].as_bool()),
+        (Some("compile"), Some(true))
+    );
+    let report = &envelope["report"];
     assert_eq!(report["program"], "Sample");
     assert_eq!(report["samples"], 3040);
     let tasks = report["tasks"].as_array().expect("tasks");
@@ -912,12 +985,100 @@ fn compile_reports_the_cycle_as_json() {
         None,
     );
     assert_eq!(bad.status.code(), Some(1));
-    let diagnostics: serde_json::Value = serde_json::from_slice(&bad.stdout).expect("JSON");
-    assert_eq!(diagnostics[0]["code"], "asmc::E0302");
+    let envelope: serde_json::Value = serde_json::from_slice(&bad.stdout).expect("JSON");
+    assert_eq!(envelope["ok"], false);
+    assert_eq!(envelope["diagnostics"][0]["code"], "asmc::E0302");
 
     let usage = asmc(
         &["compile", "examples/sample4.asm", "--format", "json"],
         None,
     );
     assert_eq!(usage.status.code(), Some(2));
+}
+
+/// `render` and `resequence` in the JSON envelope: what they wrote.
+#[test]
+fn render_and_resequence_report_in_the_envelope() {
+    let dir = tempfile::tempdir().expect("a scratch directory");
+    let pictures = dir.path().join("pictures");
+    let p = pictures.to_str().expect("UTF-8");
+    let out = asmc(
+        &[
+            "render",
+            "examples/sample4.asm",
+            "-o",
+            p,
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        (json["command"].as_str(), json["ok"].as_bool()),
+        (Some("render"), Some(true))
+    );
+    let files = json["render"]["files"].as_array().expect("files");
+    assert!(files.contains(&serde_json::json!("scene.glb")), "{files:?}");
+    assert!(json["render"]["collision"].is_null());
+    let programs = dir.path().join("programs");
+    let p = programs.to_str().expect("UTF-8");
+    let out = asmc(
+        &[
+            "resequence",
+            "examples/sample4.asm",
+            "-o",
+            p,
+            "--limit",
+            "2",
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(json["command"], "resequence");
+    assert_eq!(json["resequence"]["written"], 2);
+    assert_eq!(json["resequence"]["feasible"], "5");
+    // An error is the envelope too.
+    let out = asmc(
+        &[
+            "render",
+            "tests/ui/sema/include_error_inside.asm",
+            "-o",
+            p,
+            "--format",
+            "json",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        (
+            json["ok"].as_bool(),
+            json["diagnostics"][0]["code"].as_str()
+        ),
+        (Some(false), Some("asmc::E0101"))
+    );
+}
+
+/// Shell completions and the manual page, generated from the command line's definition.
+#[test]
+fn completions_and_the_manual_page() {
+    let bash = asmc(&["completions", "bash"], None);
+    assert_eq!(bash.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&bash.stdout);
+    assert!(
+        text.contains("_asmc()") && text.contains("resequence"),
+        "{text}"
+    );
+    let man = asmc(&["man"], None);
+    let text = String::from_utf8_lossy(&man.stdout);
+    assert!(
+        text.contains(".TH asmc 1") && text.contains("lsp"),
+        "{text}"
+    );
 }

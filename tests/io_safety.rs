@@ -717,6 +717,7 @@ fn a_source_with_a_byte_order_mark_checks_clean_and_points_at_the_right_bytes() 
     .expect("write");
     let run = asmc(dir, &["check", "--format", "json", "error.asm"]);
     let json: serde_json::Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let json = &json["diagnostics"];
     assert_eq!(json[0]["code"], "asmc::E0003");
     assert_eq!(json[0]["line"], 2);
     assert_eq!(json[0]["column"], 10);

@@ -12,16 +12,29 @@ use clap::{Parser, Subcommand, ValueEnum};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// Make warnings fail the command as errors do (`--deny warnings`), for CI.
+    #[arg(long, value_enum, global = true, value_name = "WHAT")]
+    pub deny: Option<Deny>,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+pub enum Deny {
+    /// Every warning (`asmc::W…`) is an error: exit 1, `"ok": false`.
+    Warnings,
 }
 
 #[derive(Subcommand)]
 pub enum Command {
-    /// Check a program and report every problem found.
+    /// Check programs and report every problem found.
     ///
-    /// Exits 0 when the file is clean, 1 when it has errors.
+    /// Takes files and directories (every `.asm` file below, hidden
+    /// directories and `target/` left out), checks each and, for more than
+    /// one, sums them up at the end. Exits 0 when every file is clean, 1 when
+    /// one has errors (or warnings, with `--deny warnings`).
     Check {
-        /// The `.asm` file, or `-` for standard input.
-        file: String,
+        /// The `.asm` files or directories, or `-` for standard input.
+        #[arg(required = true, value_name = "FILE")]
+        files: Vec<String>,
         /// How to print diagnostics.
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
@@ -127,6 +140,10 @@ pub enum Command {
         /// Write the one program a rule chooses: `larger-first` (thesis §6.2.4).
         #[arg(long, value_enum, conflicts_with_all = ["limit", "skip", "all"])]
         order: Option<Rule>,
+        /// How to report: for people, or the JSON envelope (the programs
+        /// written, or the diagnostics) on standard output.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
     },
     /// Solve a TSPLIB sequential ordering problem exactly.
     ///
@@ -145,14 +162,19 @@ pub enum Command {
     ///
     /// Writes the constraint graph (`cg.dot`, `cg.svg`), the feasible assembly
     /// tree (`tree.dot`, `tree.svg`), the workcell seen from above with the
-    /// overlapping footprints (`topview.svg`) and each joint's motion against
-    /// time (`joints.svg`). The directory is written whole or not at all.
+    /// overlapping footprints (`topview.svg`), each joint's motion against
+    /// time (`joints.svg`) and the program as an animated 3D scene, glTF
+    /// binary (`scene.glb`). The directory is written whole or not at all.
     Render {
         /// The `.asm` file, or `-` for standard input.
         file: String,
         /// The directory to write (replaced as a whole when complete).
         #[arg(short, long, value_name = "DIR")]
         output: std::path::PathBuf,
+        /// How to report: for people, or the JSON envelope (the files written,
+        /// or the diagnostics) on standard output.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
     },
     /// Serve the Language Server Protocol on standard input and output.
     ///
@@ -173,9 +195,12 @@ pub enum Command {
     ///
     /// Without options, prints the canonical form on standard output.
     Fmt {
-        /// The `.asm` file, or `-` for standard input.
-        file: String,
-        /// Exit 1 if the file is not in canonical form; print nothing else.
+        /// The `.asm` file, or `-` for standard input; with `--check` or
+        /// `--write`, any number of files and directories.
+        #[arg(required = true, value_name = "FILE")]
+        files: Vec<String>,
+        /// Exit 1 if a file is not in canonical form, naming it; the files
+        /// that are not, counted at the end.
         #[arg(long, conflicts_with = "write")]
         check: bool,
         /// Rewrite the file in place (atomically).
@@ -208,8 +233,11 @@ pub enum Emit {
 
 #[derive(Clone, Copy, PartialEq, ValueEnum)]
 pub enum Format {
-    /// Diagnostics drawn against the source, for people.
+    /// For people: the command's text or tables, and diagnostics drawn
+    /// against the source on standard error.
     Human,
-    /// JSON on standard output, for tools: the diagnostics (`check`), the plan (`plan`).
+    /// For tools: one JSON document on standard output, the same envelope for
+    /// every command (`{"version": 1, "command": …, "ok": …, "diagnostics":
+    /// […], …}`, docs/json.md).
     Json,
 }

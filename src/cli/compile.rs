@@ -1,7 +1,7 @@
 //! `asmc compile`: the trajectory sampled into CSV or ROS JSON, and the cycle times.
 
 use super::args::Format;
-use super::console::{load, report, to_stdout, unwritten};
+use super::console::{Envelope, load, report, to_stdout, unwritten};
 use crate::diagnostics::{self, SourceFile};
 use crate::traj::Trajectory;
 use std::io::Write;
@@ -35,7 +35,7 @@ pub(super) fn compile(
         );
         return ExitCode::from(2);
     }
-    let (file, (model, compiled)) = match load(path, format, |f| {
+    let (file, (model, compiled), warnings) = match load(path, format, |f| {
         crate::compiled(f).map(|(m, c, w)| ((m, c), w))
     }) {
         Ok(loaded) => loaded,
@@ -59,10 +59,15 @@ pub(super) fn compile(
     }
     let cycle = CycleReport::new(&model, &compiled, count, rate);
     match format {
-        Format::Json => println!(
-            "{}",
-            serde_json::to_string_pretty(&cycle).expect("a report is JSON")
-        ),
+        Format::Json => {
+            let diagnostics = crate::diagnostics::to_json(&file, &warnings);
+            if let Err(code) = Envelope::new(true, diagnostics)
+                .with("report", &cycle)
+                .print()
+            {
+                return code;
+            }
+        }
         Format::Human => {
             for line in cycle.lines() {
                 say!("{line}");
@@ -287,7 +292,7 @@ fn streamed(path: &Path) -> bool {
 
 /// `asmc compile --emit steps`: the motion steps, on standard output or into a file.
 pub(super) fn steps(path: &str, output: Option<&Path>, format: Format) -> ExitCode {
-    let (file, (model, steps)) = match load(path, Format::Human, |f| {
+    let (file, (model, steps), _) = match load(path, format, |f| {
         crate::motion_steps(f).map(|(m, s, w)| ((m, s), w))
     }) {
         Ok(loaded) => loaded,

@@ -4,9 +4,74 @@
 //! disk is reported; a closed standard error is no failure).
 
 use super::args::Format;
-use crate::diagnostics::{self, BoxedDiagnostic, SourceFile, Style};
+use crate::diagnostics::{self, BoxedDiagnostic, JsonDiagnostic, SourceFile, Style};
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The version of the JSON envelope (docs/json.md).
+pub(crate) const JSON_VERSION: u32 = 1;
+
+/// The command being run, as the JSON envelope names it.
+static COMMAND: OnceLock<&'static str> = OnceLock::new();
+
+/// Whether warnings fail the command (`--deny warnings`).
+static DENY_WARNINGS: AtomicBool = AtomicBool::new(false);
+
+/// Set once, before the command runs.
+pub(crate) fn set_command(name: &'static str, deny_warnings: bool) {
+    let _ = COMMAND.set(name);
+    DENY_WARNINGS.store(deny_warnings, Ordering::Relaxed);
+}
+
+fn command() -> &'static str {
+    COMMAND.get().copied().unwrap_or("asmc")
+}
+
+/// Whether these diagnostics fail the command: an error, or a warning under
+/// `--deny warnings`.
+pub(crate) fn failing(diags: &[BoxedDiagnostic]) -> bool {
+    diagnostics::has_errors(diags) || (DENY_WARNINGS.load(Ordering::Relaxed) && !diags.is_empty())
+}
+
+/// What every command prints with `--format json`: `{"version", "command",
+/// "ok", "diagnostics"}` and, when there is one, the command's own result
+/// under `key` (streamed: a plan's matrices may be large).
+#[derive(serde::Serialize)]
+pub(crate) struct Envelope<'a, T: serde::Serialize> {
+    pub version: u32,
+    pub command: &'a str,
+    pub ok: bool,
+    pub diagnostics: Vec<JsonDiagnostic>,
+    #[serde(flatten)]
+    pub result: std::collections::BTreeMap<&'a str, T>,
+}
+
+impl<'a, T: serde::Serialize> Envelope<'a, T> {
+    pub(crate) fn new(ok: bool, diagnostics: Vec<JsonDiagnostic>) -> Envelope<'a, T> {
+        Envelope {
+            version: JSON_VERSION,
+            command: command(),
+            ok,
+            diagnostics,
+            result: std::collections::BTreeMap::new(),
+        }
+    }
+
+    pub(crate) fn with(mut self, key: &'a str, value: T) -> Envelope<'a, T> {
+        self.result.insert(key, value);
+        self
+    }
+
+    /// Printed on standard output, pretty.
+    pub(crate) fn print(&self) -> Result<(), ExitCode> {
+        to_stdout(|w| {
+            serde_json::to_writer_pretty(&mut *w, self)?;
+            writeln!(w)
+        })
+    }
+}
 
 pub(crate) fn style() -> Style {
     let color = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
@@ -49,21 +114,22 @@ pub(crate) fn read(path: &str, format: Format) -> Result<SourceFile, ExitCode> {
 }
 
 /// Read the source and run a phase on it; its errors are shown and end the
-/// command, its warnings are shown and it goes on.
+/// command (as do its warnings under `--deny warnings`). Its warnings are
+/// shown (for people) and returned (for the JSON envelope).
 pub(crate) fn load<T>(
     path: &str,
     format: Format,
     phase: impl FnOnce(&SourceFile) -> Result<(T, Vec<BoxedDiagnostic>), Vec<BoxedDiagnostic>>,
-) -> Result<(SourceFile, T), ExitCode> {
+) -> Result<(SourceFile, T, Vec<BoxedDiagnostic>), ExitCode> {
     let file = read(path, format)?;
     match phase(&file) {
-        Ok((value, warnings)) => {
-            if !warnings.is_empty() {
+        Ok((value, warnings)) if !failing(&warnings) => {
+            if format == Format::Human && !warnings.is_empty() {
                 report(&file, &warnings, Format::Human);
             }
-            Ok((file, value))
+            Ok((file, value, warnings))
         }
-        Err(diags) => Err(report(&file, &diags, format)),
+        Ok((_, diags)) | Err(diags) => Err(report(&file, &diags, format)),
     }
 }
 
@@ -71,9 +137,9 @@ pub(crate) fn load<T>(
 pub(crate) fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Format) -> ExitCode {
     match format {
         Format::Json => {
-            let json = diagnostics::to_json(file, diags);
-            let text = serde_json::to_string_pretty(&json).unwrap_or_else(|_| "[]".into());
-            if let Err(code) = to_stdout(|w| writeln!(w, "{text}")) {
+            let envelope: Envelope<'_, ()> =
+                Envelope::new(!failing(diags), diagnostics::to_json(file, diags));
+            if let Err(code) = envelope.print() {
                 return code;
             }
         }
@@ -86,7 +152,7 @@ pub(crate) fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Forma
         }
         Format::Human => {}
     }
-    if diagnostics::has_errors(diags) {
+    if failing(diags) {
         ExitCode::FAILURE
     } else {
         ExitCode::SUCCESS

@@ -23,15 +23,16 @@ mod render;
 mod resequence;
 mod sop;
 
-pub use args::{Cli, Command, Dot, Emit, Format, Rule};
+pub use args::{Cli, Command, Deny, Dot, Emit, Format, Rule};
 use plan::PlanOutput;
 use resequence::Reseq;
 use std::process::ExitCode;
 
 /// Run a command; its exit status.
-pub fn run(command: Command) -> ExitCode {
-    match command {
-        Command::Check { file, format } => check::check(&file, format),
+pub fn run(cli: Cli) -> ExitCode {
+    console::set_command(name(&cli.command), cli.deny == Some(Deny::Warnings));
+    match cli.command {
+        Command::Check { files, format } => check::check(&files, format),
         Command::Lsp => crate::lsp::run(),
         Command::Completions { shell } => generated(|out| {
             let mut cli = <Cli as clap::CommandFactory>::command();
@@ -41,8 +42,16 @@ pub fn run(command: Command) -> ExitCode {
         Command::Man => generated(|out| {
             clap_mangen::Man::new(<Cli as clap::CommandFactory>::command()).render(out)
         }),
-        Command::Fmt { file, check, write } => fmt::fmt(&file, check, write),
-        Command::Render { file, output } => render::render(&file, &output),
+        Command::Fmt {
+            files,
+            check,
+            write,
+        } => fmt::fmt(&files, check, write),
+        Command::Render {
+            file,
+            output,
+            format,
+        } => render::render(&file, &output, format),
         Command::Sop { file, best } => sop::sop(&file, best),
         Command::Resequence {
             file,
@@ -53,9 +62,11 @@ pub fn run(command: Command) -> ExitCode {
             all,
             best,
             order,
+            format,
         } => resequence::resequence(
             &file,
             output.as_deref(),
+            format,
             Reseq {
                 count,
                 limit,
@@ -105,6 +116,22 @@ pub fn run(command: Command) -> ExitCode {
                 dot,
             },
         ),
+    }
+}
+
+/// The command's name, as the JSON envelope gives it.
+fn name(command: &Command) -> &'static str {
+    match command {
+        Command::Check { .. } => "check",
+        Command::Plan { .. } => "plan",
+        Command::Compile { .. } => "compile",
+        Command::Resequence { .. } => "resequence",
+        Command::Sop { .. } => "sop",
+        Command::Render { .. } => "render",
+        Command::Lsp => "lsp",
+        Command::Completions { .. } => "completions",
+        Command::Man => "man",
+        Command::Fmt { .. } => "fmt",
     }
 }
 

@@ -1,7 +1,7 @@
 //! `asmc plan`: the report, the feasible sequences, the tree or DOT.
 
 use super::args::{Dot, Format};
-use super::console::{load, to_stdout};
+use super::console::{Envelope, load, to_stdout};
 use std::process::ExitCode;
 
 /// What `asmc plan` prints besides the report.
@@ -23,7 +23,7 @@ pub(super) fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
     use crate::plan::{enumerate::Walker, graph, report};
     use num_bigint::BigUint;
 
-    let (_, (_, plan)) = match load(path, format, |f| {
+    let (file, (_, plan), warnings) = match load(path, format, |f| {
         crate::plan(f).map(|(m, p, w)| ((m, p), w))
     }) {
         Ok(loaded) => loaded,
@@ -88,7 +88,10 @@ pub(super) fn plan(path: &str, format: Format, out: PlanOutput) -> ExitCode {
         match format {
             Format::Json => {
                 // Streamed: `--matrices` on 10⁵ parts is 10¹⁰ cells.
-                serde_json::to_writer_pretty(&mut *w, &report::json(&plan, out.matrices))?;
+                let diagnostics = crate::diagnostics::to_json(&file, &warnings);
+                let envelope = Envelope::new(true, diagnostics)
+                    .with("plan", report::json(&plan, out.matrices));
+                serde_json::to_writer_pretty(&mut *w, &envelope)?;
                 writeln!(w)?;
             }
             Format::Human => {

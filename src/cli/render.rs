@@ -1,29 +1,36 @@
 //! `asmc render`: the pictures written into a directory, whole or not at all.
 
 use super::args::Format;
-use super::console::{read, report, unwritten};
+use super::console::{Envelope, failing, read, report, unwritten};
+use crate::diagnostics;
 use std::path::Path;
 use std::process::ExitCode;
 
-pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
-    let file = match read(path, Format::Human) {
+pub(super) fn render(path: &str, dir: &Path, format: Format) -> ExitCode {
+    let file = match read(path, format) {
         Ok(file) => file,
         Err(code) => return code,
     };
-    let (compiled, collision) = match crate::plan_and_compile(&file) {
-        Ok((compiled, warnings)) => {
-            report(&file, &warnings, Format::Human);
-            (compiled, None)
+    let human = format == Format::Human;
+    // What the envelope carries (`met`): the warnings, or the collision's diagnostic.
+    let (compiled, collision, mut met) = match crate::plan_and_compile(&file) {
+        Ok((compiled, warnings)) if !failing(&warnings) => {
+            if human {
+                report(&file, &warnings, Format::Human);
+            }
+            (compiled, None, warnings)
         }
         // A program that fails only for a collision is drawn with it marked
         // (its diagnostic reported first); the exit stays a failure.
-        Err(diagnostics) => {
-            let code = report(&file, &diagnostics, Format::Human);
-            match crate::collided(&file) {
-                Some((compiled, hit)) => (compiled, Some(hit)),
-                None => return code,
+        Ok((_, diagnostics)) | Err(diagnostics) => match crate::collided(&file) {
+            Some((compiled, hit)) if diagnostics::has_errors(&diagnostics) => {
+                if human {
+                    report(&file, &diagnostics, Format::Human);
+                }
+                (compiled, Some(hit), diagnostics)
             }
-        }
+            _ => return report(&file, &diagnostics, format),
+        },
     };
     let crate::Compiled {
         model,
@@ -39,11 +46,13 @@ pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
     });
     let (pictures, (glb, warnings)) = match drawn {
         Ok(drawn) => drawn,
-        Err(e) => return report(&file, &crate::diagnostics::boxed(vec![*e]), Format::Human),
+        Err(e) => return report(&file, &diagnostics::boxed(vec![*e]), format),
     };
-    if !warnings.is_empty() {
-        report(&file, &crate::diagnostics::boxed(warnings), Format::Human);
+    let warnings = diagnostics::boxed(warnings);
+    if human && !warnings.is_empty() {
+        report(&file, &warnings, Format::Human);
     }
+    met.extend(warnings);
     let mut files: Vec<(String, Vec<u8>)> = pictures
         .into_iter()
         .map(|(name, text)| (name, text.into_bytes()))
@@ -54,6 +63,25 @@ pub(super) fn render(path: &str, dir: &Path) -> ExitCode {
         return unwritten(e);
     }
     let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
+    if !human {
+        let result = serde_json::json!({
+            "output": dir.display().to_string(),
+            "files": names,
+            "collision": collision.as_ref().map(|hit| serde_json::json!({
+                "what": hit.what, "other": hit.other, "time": hit.time,
+            })),
+        });
+        let ok = collision.is_none() && !failing(&met);
+        let envelope = Envelope::new(ok, diagnostics::to_json(&file, &met)).with("render", result);
+        if let Err(code) = envelope.print() {
+            return code;
+        }
+        return if ok {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::FAILURE
+        };
+    }
     say!(
         "{}: {} written to {}",
         file.name,

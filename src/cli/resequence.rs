@@ -1,7 +1,7 @@
 //! `asmc resequence`: the chosen programs written into a directory, whole or not at all.
 
 use super::args::{Format, Rule};
-use super::console::{load, report, style, to_stdout, unwritten};
+use super::console::{Envelope, load, report, style, to_stdout, unwritten};
 use crate::diagnostics;
 use crate::reseq::{self, Refused, Selection, Stopped};
 use num_bigint::BigUint;
@@ -19,8 +19,13 @@ pub(super) struct Reseq {
     pub order: Option<Rule>,
 }
 
-pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> ExitCode {
-    let (file, (model, scene, plan)) = match load(path, Format::Human, |f| {
+pub(super) fn resequence(
+    path: &str,
+    output: Option<&Path>,
+    format: Format,
+    options: Reseq,
+) -> ExitCode {
+    let (file, (model, scene, plan), warnings) = match load(path, format, |f| {
         crate::planned(f).map(|(m, s, p, w)| ((m, s, p), w))
     }) {
         Ok(loaded) => loaded,
@@ -45,7 +50,7 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
     };
     let mut ast = match crate::syntax::parse(&file.text) {
         Ok(ast) => ast,
-        Err(e) => return report(&file, &diagnostics::boxed(e), Format::Human),
+        Err(e) => return report(&file, &diagnostics::boxed(e), format),
     };
     // The programs include what the taught one does, from where they are written.
     let from = Path::new(&file.name).parent().unwrap_or(Path::new(""));
@@ -67,7 +72,9 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
         Ok(out) => out,
         Err(e) => return unwritten(e),
     };
-    let interactive = std::io::stderr().is_terminal();
+    let interactive = std::io::stderr().is_terminal() && format == Format::Human;
+    // The sequences the robot cannot do, for the envelope.
+    let undone = std::sync::Mutex::new(Vec::new());
     let reprogrammer = reseq::Reprogrammer::new(&ast, &plan, &model, &scene).in_dir(Path::new(dir));
     let searching = bar(interactive, None);
     if let Some(k) = options.best {
@@ -96,6 +103,12 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
             // Feasible by the precedences, but not for this robot: reported, skipped.
             let mut source = f.source.clone();
             source.name = format!("sequence {}", o.number);
+            if format == Format::Json {
+                if let Ok(mut undone) = undone.lock() {
+                    undone.extend(diagnostics::to_json(&source, &f.diagnostics));
+                }
+                return;
+            }
             let drawn = diagnostics::render(&source, &f.diagnostics, style());
             let _ = std::io::stderr().write_all(drawn.as_bytes());
         },
@@ -109,6 +122,28 @@ pub(super) fn resequence(path: &str, output: Option<&Path>, options: Reseq) -> E
     };
     if let Err(e) = out.commit() {
         return unwritten(e);
+    }
+    if format == Format::Json {
+        let mut all = diagnostics::to_json(&file, &warnings);
+        all.extend(undone.into_inner().unwrap_or_default());
+        let result = serde_json::json!({
+            "output": dir.display().to_string(),
+            "written": written,
+            "feasible": total,
+            "undone": failures,
+            "method": method,
+        });
+        if let Err(code) = Envelope::new(failures == 0, all)
+            .with("resequence", result)
+            .print()
+        {
+            return code;
+        }
+        return if failures > 0 {
+            ExitCode::from(PARTIAL)
+        } else {
+            ExitCode::SUCCESS
+        };
     }
     say!(
         "{}: {written} of {total} feasible programs written to {}{}",
