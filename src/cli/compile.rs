@@ -1,7 +1,7 @@
 //! `asmc compile`: the trajectory sampled into CSV or ROS JSON, and the cycle times.
 
 use super::args::Format;
-use super::console::{Envelope, load, report, to_stdout, unwritten};
+use super::console::{Envelope, load, report, to_stdout, unwritten, unwritten_in};
 use crate::diagnostics::{self, SourceFile};
 use crate::traj::Trajectory;
 use std::io::Write;
@@ -53,6 +53,7 @@ pub(super) fn compile(
         json,
         derivatives,
         parts: &parts,
+        report: format,
     };
     if let Err(code) = write_samples(&file, trajectory, output, &written) {
         return code;
@@ -231,6 +232,8 @@ pub(crate) struct Output<'a> {
     pub json: bool,
     pub derivatives: bool,
     pub parts: &'a [String],
+    /// How a refusal or a write failure is reported.
+    pub report: Format,
 }
 
 /// Write the samples at `rate` Hz into `output` (standard output when
@@ -247,6 +250,7 @@ pub(crate) fn write_samples(
         json,
         derivatives,
         parts,
+        report: shown,
     } = *format;
     // Every sample is validated as it is written (E0320–E0325). A file is
     // written atomically, so a refused sample leaves no file; standard output,
@@ -254,7 +258,7 @@ pub(crate) fn write_samples(
     // the samples are first validated alone, in constant memory, and written
     // only if all pass.
     let refuse = |e: &crate::traj::KinError| {
-        report(file, &diagnostics::boxed(vec![e.clone()]), Format::Human)
+        report(file, &diagnostics::boxed(vec![e.clone()]), shown)
     };
     if output.is_none_or(streamed)
         && let Err(e) = trajectory.validate(rate)
@@ -276,7 +280,7 @@ pub(crate) fn write_samples(
             if let Some(e) = samples.refusal() {
                 return Err(refuse(e));
             }
-            written.map_err(unwritten)
+            written.map_err(|e| unwritten_in(shown, e))
         }
         // Validated above: the samples cannot be refused here.
         None => to_stdout(write),
@@ -323,6 +327,7 @@ mod tests {
         json: false,
         derivatives: false,
         parts: &[],
+        report: Format::Human,
     };
     use crate::traj::validate::tests::{jumping, sample4};
 

@@ -159,6 +159,18 @@ pub(crate) fn report(file: &SourceFile, diags: &[BoxedDiagnostic], format: Forma
     }
 }
 
+/// [`unwritten`], in the command's format: the JSON envelope for tools.
+pub(crate) fn unwritten_in(format: Format, e: crate::io::WriteError) -> ExitCode {
+    match format {
+        Format::Human => unwritten(e),
+        Format::Json => {
+            let none = SourceFile::new("", "");
+            report(&none, &[Box::new(e)], Format::Json);
+            ExitCode::FAILURE
+        }
+    }
+}
+
 /// Show why an output was not written, as a diagnostic without a source, and fail.
 pub(crate) fn unwritten(e: crate::io::WriteError) -> ExitCode {
     let none = SourceFile::new("", "");

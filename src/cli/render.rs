@@ -1,7 +1,7 @@
 //! `asmc render`: the pictures written into a directory, whole or not at all.
 
 use super::args::Format;
-use super::console::{Envelope, failing, read, report, unwritten};
+use super::console::{Envelope, failing, read, report, unwritten_in};
 use crate::diagnostics;
 use std::path::Path;
 use std::process::ExitCode;
@@ -60,7 +60,7 @@ pub(super) fn render(path: &str, dir: &Path, format: Format) -> ExitCode {
     files.push(("scene.glb".into(), glb));
     // Replaces only a directory of earlier pictures (its manifest says so).
     if let Err(e) = crate::io::write_dir_atomic(dir, &files, "render") {
-        return unwritten(e);
+        return unwritten_in(format, e);
     }
     let names: Vec<&str> = files.iter().map(|(name, _)| name.as_str()).collect();
     if !human {

@@ -1,7 +1,7 @@
 //! `asmc resequence`: the chosen programs written into a directory, whole or not at all.
 
 use super::args::{Format, Rule};
-use super::console::{Envelope, load, report, style, to_stdout, unwritten};
+use super::console::{Envelope, load, report, style, to_stdout, unwritten_in};
 use crate::diagnostics;
 use crate::reseq::{self, Refused, Selection, Stopped};
 use num_bigint::BigUint;
@@ -70,7 +70,7 @@ pub(super) fn resequence(
     // any work; the programs go into it as they come.
     let mut out = match crate::io::OutputDir::create(dir, "resequence") {
         Ok(out) => out,
-        Err(e) => return unwritten(e),
+        Err(e) => return unwritten_in(format, e),
     };
     let interactive = std::io::stderr().is_terminal() && format == Format::Human;
     // The sequences the robot cannot do, for the envelope.
@@ -118,10 +118,10 @@ pub(super) fn resequence(
         Ok(counts) => counts,
         // A worker that panicked has been reported by the hook; nothing is written.
         Err(Stopped::Panicked) => return ExitCode::from(101),
-        Err(Stopped::Taking(e)) => return unwritten(e),
+        Err(Stopped::Taking(e)) => return unwritten_in(format, e),
     };
     if let Err(e) = out.commit() {
-        return unwritten(e);
+        return unwritten_in(format, e);
     }
     if format == Format::Json {
         let mut all = diagnostics::to_json(&file, &warnings);

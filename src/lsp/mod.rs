@@ -4,9 +4,10 @@
 //!
 //! - Diagnostics on open and on every change: the checker's (syntax,
 //!   semantics, geometry: E00xx–E02xx) at once, then the planner's (E04xx)
-//!   and the compiler's (E03xx) from a background thread, published with the
-//!   first ones when they are done if the document has not changed since:
-//!   typing never waits on them.
+//!   and the compiler's (E03xx) from a background thread once the text has
+//!   settled for 150 ms, published with the first ones if the document has
+//!   not changed since: typing never waits on them, and work on a text
+//!   already changed is dropped.
 //! - Formatting (the canonical printer), hover (a quantity in SI and in the
 //!   file's units; a part's volume, footprint area, supports and the parts
 //!   that must come before it), definition, references, rename, completion
@@ -90,14 +91,23 @@ struct PartFacts {
     prisms: bool,
 }
 
-/// What the background thread found, by URI: the version it is of, and each
-/// part's predecessors in the plan.
+/// What the background threads share, by URI: the latest version of each
+/// document, and what the planner found for a version (each part's
+/// predecessors).
 type Shared = Arc<Mutex<HashMap<String, Background>>>;
 
+#[derive(Default)]
 struct Background {
+    /// The document's latest version: work on an older one is dropped.
+    latest: i32,
+    /// The version `before` is of.
     version: i32,
     before: HashMap<String, Vec<String>>,
 }
+
+/// How long the background waits after a change before it plans and
+/// compiles: a change typed within it makes the work moot (it is dropped).
+const SETTLE: std::time::Duration = std::time::Duration::from_millis(150);
 
 struct Server<'c> {
     connection: &'c Connection,
@@ -175,6 +185,9 @@ impl Server<'_> {
             _ => old.map(|d| d.parts).unwrap_or_default(),
         };
         self.publish(&uri, quick.clone(), Some(version));
+        if let Ok(mut shared) = self.shared.lock() {
+            shared.entry(key.clone()).or_default().latest = version;
+        }
         let clean = checked.model.is_some() && !diagnostics::has_errors(&checked.diagnostics);
         self.docs.insert(
             key.clone(),
@@ -479,6 +492,16 @@ fn background(
     sender: crossbeam_channel::Sender<Message>,
     shared: Shared,
 ) {
+    let key = uri.as_str().to_string();
+    let current = |shared: &Shared| {
+        shared
+            .lock()
+            .is_ok_and(|s| s.get(&key).is_some_and(|b| b.latest == version))
+    };
+    std::thread::sleep(SETTLE);
+    if !current(&shared) {
+        return;
+    }
     let mut before: HashMap<String, Vec<String>> = HashMap::new();
     let slow = match crate::planned(&file) {
         Ok((model, scene, plan, mut diags)) => {
@@ -504,8 +527,11 @@ fn background(
         }
         Err(diags) => diags,
     };
-    let key = uri.as_str().to_string();
     let Ok(mut shared) = shared.lock() else {
+        return;
+    };
+    let Some(entry) = shared.get_mut(&key).filter(|b| b.latest == version) else {
+        // Changed (or closed) meanwhile: what was found is of an old text.
         return;
     };
     let mut all = quick.clone();
@@ -515,7 +541,8 @@ fn background(
             all.push(d);
         }
     }
-    shared.insert(key, Background { version, before });
+    entry.version = version;
+    entry.before = before;
     drop(shared);
     publish(&sender, &uri, all, Some(version));
 }
