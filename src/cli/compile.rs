@@ -257,9 +257,8 @@ pub(crate) fn write_samples(
     // a device or a FIFO cannot take back what they were given, so for them
     // the samples are first validated alone, in constant memory, and written
     // only if all pass.
-    let refuse = |e: &crate::traj::KinError| {
-        report(file, &diagnostics::boxed(vec![e.clone()]), shown)
-    };
+    let refuse =
+        |e: &crate::traj::KinError| report(file, &diagnostics::boxed(vec![e.clone()]), shown);
     if output.is_none_or(streamed)
         && let Err(e) = trajectory.validate(rate)
     {
