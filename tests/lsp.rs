@@ -179,14 +179,6 @@ fn an_editor_session() {
     assert!(value.contains("rests on P1, P2"), "{value}");
     assert!(value.contains("after P1, P2"), "{value}");
 
-    // Hover on a quantity: in SI.
-    let q = text.find("80)").expect("a carry height");
-    let (ql, qc) = position(&text, q);
-    let _ = c.request(
-        "textDocument/hover",
-        json!({"textDocument": {"uri": uri}, "position": {"line": ql, "character": qc}}),
-    );
-
     // Definition of P3 from its use: the `part P3` line.
     let def = c.request(
         "textDocument/definition",
@@ -285,6 +277,45 @@ fn an_editor_session() {
             "Sample", "AT1", "AT2", "AT3", "AT4"
         ]
     );
+
+    // A program that includes its cell: a name the cell declares goes to
+    // the cell's file; a quantity's hover gives it in SI.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/sample4-parametric.asm");
+    let uri2 = format!("file://{}", path.display());
+    let text2 = std::fs::read_to_string(&path).expect("sample4-parametric");
+    c.notify(
+        "textDocument/didOpen",
+        json!({"textDocument": {"uri": uri2, "languageId": "asmc", "version": 1, "text": text2}}),
+    );
+    assert_eq!(codes(&c.diagnostics(1, false)), Vec::<String>::new());
+    let table = text2.find("on Table").expect("a place on the table") + "on ".len();
+    let (tl, tc) = position(&text2, table);
+    let def = c.request(
+        "textDocument/definition",
+        json!({"textDocument": {"uri": uri2}, "position": {"line": tl, "character": tc}}),
+    );
+    assert!(
+        def["uri"]
+            .as_str()
+            .unwrap_or("")
+            .ends_with("examples/cells/thesis.asm"),
+        "{def}"
+    );
+    let cell = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/cells/thesis.asm"),
+    )
+    .expect("the cell");
+    let table_line = cell[..cell.find("table Table").expect("table")]
+        .matches('\n')
+        .count();
+    assert_eq!(def["range"]["start"]["line"], json!(table_line));
+    let carry = text2.find("80 mm").expect("carry");
+    let (cl, cc) = position(&text2, carry);
+    let hover = c.request(
+        "textDocument/hover",
+        json!({"textDocument": {"uri": uri2}, "position": {"line": cl, "character": cc}}),
+    );
+    assert_eq!(hover["contents"]["value"], "`80 mm` = 0.08 m");
 
     let _ = c.request("shutdown", Value::Null);
     c.notify("exit", Value::Null);

@@ -76,6 +76,15 @@ pub struct Occurrence {
 /// source order; uses of names the file does not declare (a robot's
 /// dimension, a function, a joint of an included cell) are left out.
 pub fn index(text: &str) -> Option<Vec<Occurrence>> {
+    index_with(text, &std::collections::HashSet::new())
+}
+
+/// [`index`], keeping also the uses of the names in `elsewhere` (those the
+/// files it includes declare).
+pub fn index_with(
+    text: &str,
+    elsewhere: &std::collections::HashSet<String>,
+) -> Option<Vec<Occurrence>> {
     let pairs = AsmParser::parse(Rule::file, text).ok()?;
     let mut all = Vec::new();
     for pair in pairs {
@@ -86,8 +95,24 @@ pub fn index(text: &str) -> Option<Vec<Occurrence>> {
         .filter(|o| o.declares.is_some())
         .map(|o| o.name.clone())
         .collect();
-    all.retain(|o| declared.contains(&o.name));
+    all.retain(|o| declared.contains(&o.name) || elsewhere.contains(&o.name));
     Some(all)
+}
+
+/// The files a text includes, as written (`include "cells/thesis.asm"`).
+pub fn includes(text: &str) -> Vec<String> {
+    let Ok(pairs) = AsmParser::parse(Rule::file, text) else {
+        return Vec::new();
+    };
+    pairs
+        .flatten()
+        .filter(|p| p.as_rule() == Rule::include_decl)
+        .filter_map(|p| {
+            let string = p.into_inner().find(|c| c.as_rule() == Rule::string)?;
+            let body = string.into_inner().next()?.as_str();
+            Some(body.replace("\\\"", "\"").replace("\\\\", "\\"))
+        })
+        .collect()
 }
 
 fn walk(pair: Pair<'_, Rule>, out: &mut Vec<Occurrence>) {

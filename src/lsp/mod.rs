@@ -80,6 +80,70 @@ struct Doc {
     /// What hover says of each part, from the last text that checked.
     parts: HashMap<String, PartFacts>,
     lines: Lines,
+    /// The files it includes, and theirs, with their declarations.
+    included: Vec<Included>,
+}
+
+/// A file a document includes: where its names are declared.
+struct Included {
+    uri: Uri,
+    text: String,
+    lines: Lines,
+    index: Vec<Occurrence>,
+}
+
+/// The most files followed through includes, and the largest read.
+const MAX_INCLUDED: usize = 64;
+const MAX_INCLUDED_BYTES: u64 = 16 << 20;
+
+/// The files `text` (at `path`) includes, and theirs, each once.
+fn included(path: &str, text: &str) -> Vec<Included> {
+    let mut out: Vec<Included> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    let mut todo: Vec<(std::path::PathBuf, String)> =
+        vec![(std::path::PathBuf::from(path), text.to_string())];
+    while let Some((at, text)) = todo.pop() {
+        let dir = at
+            .parent()
+            .map(std::path::Path::to_path_buf)
+            .unwrap_or_default();
+        for file in index::includes(&text) {
+            let Ok(path) = std::fs::canonicalize(dir.join(&file)) else {
+                continue;
+            };
+            if out.len() >= MAX_INCLUDED || !seen.insert(path.clone()) {
+                continue;
+            }
+            let small = std::fs::metadata(&path)
+                .is_ok_and(|m| m.is_file() && m.len() <= MAX_INCLUDED_BYTES);
+            let Some(text) = small.then(|| std::fs::read_to_string(&path).ok()).flatten() else {
+                continue;
+            };
+            let Ok(uri) = uri_of(&path) else { continue };
+            out.push(Included {
+                uri,
+                lines: Lines::new(&text),
+                index: index::index(&text).unwrap_or_default(),
+                text: text.clone(),
+            });
+            todo.push((path, text));
+        }
+    }
+    out
+}
+
+/// The `file:` URI of a path.
+fn uri_of(path: &std::path::Path) -> Result<Uri, ()> {
+    let mut s = String::from("file://");
+    for b in path.display().to_string().bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
+                s.push(b as char)
+            }
+            _ => s.push_str(&format!("%{b:02X}")),
+        }
+    }
+    s.parse().map_err(|_| ())
 }
 
 /// What the checker knows of a part.
@@ -126,12 +190,28 @@ impl Server<'_> {
                         Ok(false) => {}
                         Err(_) => return false,
                     }
-                    let response = self.request(request);
+                    // A bug in one answer is that answer's error, not the
+                    // end of the session (the panic is reported on stderr).
+                    let id = request.id.clone();
+                    let answered = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        self.request(request)
+                    }));
+                    let response = answered.unwrap_or_else(|_| {
+                        Response::new_err(
+                            id,
+                            ErrorCode::InternalError as i32,
+                            "internal error of asmc (E9999)".into(),
+                        )
+                    });
                     if self.connection.sender.send(response.into()).is_err() {
                         return false;
                     }
                 }
-                Message::Notification(n) => self.notification(n),
+                Message::Notification(n) => {
+                    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        self.notification(n)
+                    }));
+                }
                 Message::Response(_) => {}
             }
         }
@@ -177,7 +257,17 @@ impl Server<'_> {
         let lines = Lines::new(&text);
         let quick = to_lsp(&file, &uri, &lines, &checked.diagnostics);
         let old = self.docs.remove(&key);
-        let index = index::index(&text)
+        let included = included(&path_of(&uri), &text);
+        let elsewhere: std::collections::HashSet<String> = included
+            .iter()
+            .flat_map(|f| {
+                f.index
+                    .iter()
+                    .filter(|o| o.declares.is_some())
+                    .map(|o| o.name.clone())
+            })
+            .collect();
+        let index = index::index_with(&text, &elsewhere)
             .or_else(|| old.as_ref().map(|d| d.index.clone()))
             .unwrap_or_default();
         let parts = match (&checked.model, &checked.scene) {
@@ -197,6 +287,7 @@ impl Server<'_> {
                 index,
                 parts,
                 lines: lines.clone(),
+                included,
             },
         );
         if clean
@@ -304,9 +395,9 @@ impl Server<'_> {
 
     /// What hover says of a name.
     fn describe(&self, uri: &Uri, doc: &Doc, o: &Occurrence) -> Option<String> {
-        let decl = index::declaration(&doc.index, &o.name)?;
+        let (_, text, _, decl) = declared(uri, doc, &o.name)?;
         let (kind, whole) = decl.declares?;
-        let line = doc.text[whole.0..whole.1].lines().next().unwrap_or("");
+        let line = text[whole.0..whole.1].lines().next().unwrap_or("");
         let mut out = format!(
             "**{} `{}`**\n\n```asm\n{}\n```",
             kind.word(),
@@ -346,10 +437,10 @@ impl Server<'_> {
 
     fn definition(&self, uri: &Uri, position: Position) -> Option<GotoDefinitionResponse> {
         let (doc, o) = self.occurrence(uri, position)?;
-        let decl = index::declaration(&doc.index, &o.name)?;
+        let (at, text, lines, decl) = declared(uri, doc, &o.name)?;
         Some(GotoDefinitionResponse::Scalar(Location {
-            uri: uri.clone(),
-            range: doc.lines.range(&doc.text, decl.span),
+            uri: at.clone(),
+            range: lines.range(text, decl.span),
         }))
     }
 
@@ -387,7 +478,13 @@ impl Server<'_> {
                 "`{new_name}` is not a name: a letter or `_`, then letters, digits and `_`, not a keyword"
             ));
         }
-        if new_name != o.name && index::declaration(&doc.index, new_name).is_some() {
+        if index::declaration(&doc.index, &o.name).is_none() {
+            return Err(format!(
+                "`{}` is declared in an included file: rename it there",
+                o.name
+            ));
+        }
+        if new_name != o.name && declared(uri, doc, new_name).is_some() {
             return Err(format!("`{new_name}` is already declared"));
         }
         let edits: Vec<TextEdit> = doc
@@ -435,7 +532,12 @@ impl Server<'_> {
         );
         if let Some(doc) = self.doc(uri) {
             let mut seen = std::collections::HashSet::new();
-            for o in doc.index.iter().filter(|o| o.declares.is_some()) {
+            let declarations = doc
+                .index
+                .iter()
+                .chain(doc.included.iter().flat_map(|f| &f.index))
+                .filter(|o| o.declares.is_some());
+            for o in declarations {
                 if seen.insert(o.name.clone())
                     && let Some((kind, _)) = o.declares
                 {
@@ -474,6 +576,21 @@ impl Server<'_> {
                 .collect(),
         ))
     }
+}
+
+/// Where `name` is declared: in the document, else in a file it includes
+/// (its URI, text, lines and declaration).
+fn declared<'d>(
+    uri: &'d Uri,
+    doc: &'d Doc,
+    name: &str,
+) -> Option<(&'d Uri, &'d str, &'d Lines, &'d Occurrence)> {
+    if let Some(decl) = index::declaration(&doc.index, name) {
+        return Some((uri, &doc.text, &doc.lines, decl));
+    }
+    doc.included.iter().find_map(|f| {
+        index::declaration(&f.index, name).map(|decl| (&f.uri, f.text.as_str(), &f.lines, decl))
+    })
 }
 
 fn json<T: serde::Serialize>(value: T) -> serde_json::Value {
@@ -658,9 +775,18 @@ fn quantity_at(text: &str, offset: usize) -> Option<String> {
     use crate::syntax::grammar::{AsmParser, Rule};
     use pest::Parser;
     let mut found = None;
+    // The file's own units (`units mm deg`), by dimension.
+    let mut units: Vec<String> = Vec::new();
     let mut stack: Vec<pest::iterators::Pair<'_, Rule>> =
         AsmParser::parse(Rule::file, text).ok()?.collect();
     while let Some(pair) = stack.pop() {
+        if pair.as_rule() == Rule::units_decl {
+            units.extend(
+                (pair.clone().into_inner())
+                    .filter(|u| u.as_rule() == Rule::unit)
+                    .map(|u| u.as_str().to_string()),
+            );
+        }
         let span = pair.as_span();
         if span.start() > offset || offset > span.end() {
             continue;
@@ -674,26 +800,41 @@ fn quantity_at(text: &str, offset: usize) -> Option<String> {
     let number: f64 = parts.next()?.as_str().parse().ok()?;
     let unit = parts.next()?.as_str().to_string();
     let (base, rate) = unit.split_once('/').unwrap_or((unit.as_str(), ""));
-    let (factor, si) = match base {
-        "mm" => (1e-3, "m"),
-        "cm" => (1e-2, "m"),
-        "m" => (1.0, "m"),
-        "deg" => (std::f64::consts::PI / 180.0, "rad"),
-        "rad" => (1.0, "rad"),
-        "s" => (1.0, "s"),
-        "ms" => (1e-3, "s"),
-        _ => return None,
+    let scale = |u: &str| match u {
+        "mm" => Some((1e-3, "m")),
+        "cm" => Some((1e-2, "m")),
+        "m" => Some((1.0, "m")),
+        "deg" => Some((std::f64::consts::PI / 180.0, "rad")),
+        "rad" => Some((1.0, "rad")),
+        "s" => Some((1.0, "s")),
+        "ms" => Some((1e-3, "s")),
+        _ => None,
     };
+    let (factor, si) = scale(base)?;
     let per = if rate.is_empty() {
         String::new()
     } else {
         format!("/{rate}")
     };
-    Some(format!(
+    let value = number * factor;
+    let mut out = format!(
         "`{} {unit}` = {} {si}{per}",
-        crate::base::rounded(number, 9),
-        crate::base::rounded(number * factor, 12)
-    ))
+        crate::base::rounded(number, 6),
+        crate::base::rounded(value, 6)
+    );
+    // In the file's unit of the same dimension, where it is another.
+    if let Some((own, own_factor)) = units
+        .iter()
+        .filter_map(|u| scale(u).map(|(f, s)| (u, f, s)))
+        .find(|(u, _, s)| *s == si && u.as_str() != base)
+        .map(|(u, f, _)| (u, f))
+    {
+        out.push_str(&format!(
+            " = {} {own}{per} (the file's unit)",
+            crate::base::rounded(value / own_factor, 6)
+        ));
+    }
+    Some(out)
 }
 
 fn completion_kind(kind: Kind) -> CompletionItemKind {
