@@ -4,9 +4,12 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 /// A compiler for robotic assembly programs.
 ///
-/// A `.asm` file declares parts (CSG solids), a workcell (table, robot arm,
-/// gripper, stock poses) and a program of assembly tasks refined into
-/// elementary robot operations. `asmc` checks it and prints it canonically.
+/// A `.asm` file declares parts (CSG solids and STL meshes), a workcell
+/// (table, robot arm, gripper, stock poses) and a program of assembly tasks
+/// refined into elementary robot operations. `asmc` checks it, plans every
+/// feasible assembly order, compiles it to joint trajectories, re-programs
+/// the robot for any feasible order, draws it, and serves editors (`asmc
+/// lsp`).
 #[derive(Parser)]
 #[command(name = "asmc", version, about, long_about)]
 pub struct Cli {
