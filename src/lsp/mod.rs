@@ -297,9 +297,11 @@ impl Server<'_> {
                 .is_some_and(|m| !m.program.tasks.is_empty())
         {
             let (sender, shared) = (self.connection.sender.clone(), self.shared.clone());
-            std::thread::spawn(move || {
-                background(file, uri, version, lines, quick, sender, shared);
-            });
+            // The phases recurse over nested CSG: the stack of the main
+            // thread's size (`src/main.rs`), not a thread's default 2 MiB.
+            let _ = std::thread::Builder::new()
+                .stack_size(512 << 20)
+                .spawn(move || background(file, uri, version, lines, quick, sender, shared));
         }
     }
 
