@@ -317,6 +317,45 @@ fn an_editor_session() {
     );
     assert_eq!(hover["contents"]["value"], "`80 mm` = 0.08 m");
 
+    // Semantic tokens: the first line of sample4 is a comment, and on the
+    // `part P1` line the keyword, then P1 as a type (legend index 4).
+    let legend = &init["capabilities"]["semanticTokensProvider"]["legend"]["tokenTypes"];
+    assert_eq!(legend[0], "keyword");
+    assert_eq!(legend[4], "type");
+    let tokens = c.request(
+        "textDocument/semanticTokens/full",
+        json!({"textDocument": {"uri": uri}}),
+    );
+    let data: Vec<u64> = tokens["data"]
+        .as_array()
+        .expect("data")
+        .iter()
+        .filter_map(Value::as_u64)
+        .collect();
+    let first = text
+        .lines()
+        .next()
+        .expect("a first line")
+        .encode_utf16()
+        .count() as u64;
+    assert_eq!(data[..5], [0, 0, first, 1, 0], "the first line, a comment");
+    let mut line = 0;
+    let mut decoded = Vec::new();
+    for t in data.chunks(5) {
+        line += t[0];
+        decoded.push((line, t[2], t[3]));
+    }
+    let part_line = text[..text.find("part P1").expect("part P1")]
+        .matches('\n')
+        .count() as u64;
+    let on_it: Vec<(u64, u64)> = decoded
+        .iter()
+        .filter(|t| t.0 == part_line)
+        .map(|t| (t.1, t.2))
+        .take(2)
+        .collect();
+    assert_eq!(on_it, [(4, 0), (2, 4)], "`part` a keyword, `P1` a type");
+
     let _ = c.request("shutdown", Value::Null);
     c.notify("exit", Value::Null);
     let status = c.child.wait().expect("exits");

@@ -11,13 +11,15 @@
 //! - Formatting (the canonical printer), hover (a quantity in SI and in the
 //!   file's units; a part's volume, footprint area, supports and the parts
 //!   that must come before it), definition, references, rename, completion
-//!   (keywords, declared names, units) and the outline (document symbols).
+//!   (keywords, declared names, units), the outline (document symbols) and
+//!   semantic tokens.
 //!
 //! Documents are synchronised whole (`TextDocumentSyncKind::FULL`); a
 //! document's path, taken from its `file:` URI, is where its includes and
 //! meshes are found.
 
 pub mod index;
+pub mod tokens;
 
 use crate::diagnostics::{self, BoxedDiagnostic, SourceFile};
 use index::{Kind, Occurrence};
@@ -29,7 +31,9 @@ use lsp_types::{
     DocumentSymbolParams, DocumentSymbolResponse, GotoDefinitionParams, GotoDefinitionResponse,
     Hover, HoverContents, HoverParams, HoverProviderCapability, Location, MarkupContent,
     MarkupKind, NumberOrString, OneOf, Position, PublishDiagnosticsParams, Range, ReferenceParams,
-    RenameParams, ServerCapabilities, SymbolInformation, SymbolKind, TextDocumentSyncCapability,
+    RenameParams, SemanticTokens, SemanticTokensFullOptions, SemanticTokensOptions,
+    SemanticTokensParams, SemanticTokensResult, SemanticTokensServerCapabilities,
+    ServerCapabilities, SymbolInformation, SymbolKind, TextDocumentSyncCapability,
     TextDocumentSyncKind, TextEdit, Uri, WorkspaceEdit,
 };
 use std::collections::HashMap;
@@ -48,6 +52,13 @@ pub fn run() -> ExitCode {
         document_formatting_provider: Some(OneOf::Left(true)),
         document_symbol_provider: Some(OneOf::Left(true)),
         completion_provider: Some(CompletionOptions::default()),
+        semantic_tokens_provider: Some(SemanticTokensServerCapabilities::SemanticTokensOptions(
+            SemanticTokensOptions {
+                legend: tokens::legend(),
+                full: Some(SemanticTokensFullOptions::Bool(true)),
+                ..SemanticTokensOptions::default()
+            },
+        )),
         ..ServerCapabilities::default()
     };
     let Ok(capabilities) = serde_json::to_value(capabilities) else {
@@ -346,6 +357,9 @@ impl Server<'_> {
             "textDocument/completion" => self.params(request).map(|p: CompletionParams| {
                 json(self.complete(&p.text_document_position.text_document.uri))
             }),
+            "textDocument/semanticTokens/full" => self
+                .params(request)
+                .map(|p: SemanticTokensParams| json(self.semantic_tokens(&p.text_document.uri))),
             "textDocument/documentSymbol" => self
                 .params(request)
                 .map(|p: DocumentSymbolParams| json(self.symbols(&p.text_document.uri))),
@@ -553,6 +567,15 @@ impl Server<'_> {
             }
         }
         CompletionResponse::Array(items)
+    }
+
+    fn semantic_tokens(&self, uri: &Uri) -> Option<SemanticTokensResult> {
+        let doc = self.doc(uri)?;
+        let data = tokens::tokens(&doc.text, &doc.index)?;
+        Some(SemanticTokensResult::Tokens(SemanticTokens {
+            result_id: None,
+            data,
+        }))
     }
 
     #[allow(deprecated)] // `SymbolInformation::deprecated` must be written.

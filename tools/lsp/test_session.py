@@ -1,5 +1,7 @@
 # `asmc lsp` checked by an independent client: pytest-lsp (pygls, with
-# lsprotocol's types, which refuse a message that is not the protocol's).
+# lsprotocol's types, which refuse a message that is not the protocol's):
+# diagnostics, hover, definition, references, formatting, symbols, semantic
+# tokens and completion.
 #
 #   python3 -m venv /tmp/venv && /tmp/venv/bin/pip install pytest-lsp
 #   cargo build --release
@@ -92,6 +94,11 @@ async def test_diagnostics_hover_definition_formatting(client: LanguageClient):
 
     symbols = await client.text_document_document_symbol_async(types.DocumentSymbolParams(text_document=doc))
     assert [s.name for s in symbols][:4] == ["P1", "P2", "P3", "P4"]
+
+    tokens = await client.text_document_semantic_tokens_full_async(
+        types.SemanticTokensParams(text_document=doc)
+    )
+    assert len(tokens.data) % 5 == 0 and list(tokens.data[:2]) == [0, 0]
 
     completion = await client.text_document_completion_async(
         types.CompletionParams(text_document=doc, position=types.Position(line=0, character=0))
