@@ -400,3 +400,25 @@ mod against_the_prisms {
         }
     }
 }
+
+/// A mesh that is a device, a directory or a FIFO is refused (E0174) at
+/// once: none is opened (a FIFO's open would wait for a writer, a device's
+/// read never end).
+#[test]
+fn a_mesh_that_is_no_regular_file_is_refused_at_once() {
+    let dir = scratch("mesh-hostile");
+    let fifo = dir.join("pipe.stl");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success());
+    let mut files = vec!["/dev/zero".to_string(), dir.display().to_string()];
+    if made {
+        files.push(fifo.display().to_string());
+    }
+    for file in files {
+        let text = format!("units mm\npart P = mesh(\"{file}\")\n");
+        assert_eq!(codes(&dir, &text), ["asmc::E0174"], "{file}");
+    }
+}

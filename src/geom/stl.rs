@@ -36,6 +36,16 @@ pub enum StlError {
 
 /// The mesh of an STL file, read whole (at most [`MAX_BYTES`]).
 pub fn read(path: &Path) -> Result<Mesh, StlError> {
+    // Only a regular file is opened: a FIFO would block the open, a device
+    // (`/dev/zero`) never end.
+    let kind = std::fs::metadata(path).map_err(|e| StlError::Read(e.to_string()))?;
+    if !kind.is_file() {
+        return Err(StlError::Read(if kind.is_dir() {
+            "it is a directory".into()
+        } else {
+            "it is not a regular file".into()
+        }));
+    }
     let file = std::fs::File::open(path).map_err(|e| StlError::Read(e.to_string()))?;
     let size = file
         .metadata()
