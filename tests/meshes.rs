@@ -103,7 +103,7 @@ fn form(soup: &Soup) -> Form {
         scale: 1e-3,
         span: Default::default(),
     };
-    import::form(&import::weld(&solid).expect("a closed mesh"))
+    import::form(&import::weld(&solid).expect("a closed mesh")).expect("a form")
 }
 
 /// The shipped example's meshes: the bracket (an L standing up), the motor
@@ -144,11 +144,38 @@ fn example_meshes() -> Vec<(&'static str, Soup)> {
     ]
 }
 
+/// The housing with 520 facets around, tilted 30° about x: concave, slanted,
+/// 4 160 triangles — more than the decomposition takes (E0216, the golden
+/// `tests/ui/geom/mesh_too_large.asm`).
+fn too_large() -> Soup {
+    let housing = lathe(
+        &[
+            (0.0, 0.0),
+            (30.0, 0.0),
+            (30.0, 8.0),
+            (22.0, 8.0),
+            (22.0, 58.0),
+            (0.0, 58.0),
+        ],
+        520,
+    );
+    let (c, s) = ((PI / 6.0).cos(), (PI / 6.0).sin());
+    housing
+        .into_iter()
+        .map(|t| t.map(|p| [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]))
+        .collect()
+}
+
 #[test]
 fn the_shipped_meshes_are_the_generated_ones() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/meshes");
-    for (name, soup) in example_meshes() {
-        let path = dir.join(format!("{name}.stl"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = root.join("examples/meshes");
+    let generated = example_meshes()
+        .into_iter()
+        .map(|(name, soup)| (dir.join(format!("{name}.stl")), soup))
+        .chain([(root.join("tests/ui/geom/meshes/large.stl"), too_large())]);
+    for (path, soup) in generated {
+        let dir = path.parent().expect("a directory").to_path_buf();
         let bytes = stl(&soup);
         if std::env::var_os("ASMC_BLESS").is_some() {
             std::fs::create_dir_all(&dir).expect("examples/meshes");

@@ -94,9 +94,8 @@ impl Builder {
             }
             Solid::Prism { polygon, height } => prisms(Region::polygon(polygon), *height),
             Solid::Mesh(m) => {
-                let welded = import::weld(m)
-                    .map_err(|p| BuildError::Mesh(Box::new((p, m.file.clone(), m.span))))?;
-                import::form(&welded)
+                let problem = |p| BuildError::Mesh(Box::new((p, m.file.clone(), m.span)));
+                import::form(&import::weld(m).map_err(problem)?).map_err(problem)?
             }
             Solid::Boolean { op, lhs, rhs } => {
                 let lhs = self.operand(lhs)?;

@@ -202,4 +202,22 @@ pub enum GeomError {
         #[label("in this union")]
         span: Span,
     },
+
+    #[error(
+        "the mesh {file} of `{part}` has {triangles} triangles, too many to decompose into convex pieces (at most {limit})"
+    )]
+    #[diagnostic(
+        code(asmc::E0216),
+        help(
+            "a mesh that is concave and has slanted faces is decomposed for its contacts, and the decomposition's time grows faster than its triangles; decimate the mesh in the CAD tool, split it into convex parts joined with `+`, or model the part upright (a mesh whose faces are horizontal or vertical, or a convex one, has no such limit)"
+        )
+    )]
+    MeshTooLarge {
+        part: String,
+        file: String,
+        triangles: usize,
+        limit: usize,
+        #[label("{triangles} triangles")]
+        span: Span,
+    },
 }

@@ -47,7 +47,24 @@ pub enum MeshProblem {
         corners: [[f64; 3]; 3],
         count: usize,
     },
+    /// A mesh that must be decomposed (concave, with slanted faces) and has
+    /// more than [`MAX_DECOMPOSED`] triangles.
+    TooLargeToDecompose { triangles: usize },
 }
+
+/// The most triangles of a mesh given to the convex decomposition: its time
+/// grows faster than the count (here 0.5 s for 384 triangles, 2.1 s for
+/// 4 096, 12.6 s for 16 384). Prismatic and convex meshes have no such limit.
+pub const MAX_DECOMPOSED: usize = 4096;
+
+/// Decompositions already made, by the mesh's exact corners and triangles:
+/// a program checked again (the language server, at every change) does not
+/// decompose its meshes again.
+static DECOMPOSED: std::sync::LazyLock<std::sync::Mutex<HashMap<u64, Vec<super::body::Piece>>>> =
+    std::sync::LazyLock::new(Default::default);
+
+/// How many decompositions are kept.
+const KEPT: usize = 64;
 
 /// A mesh read as triangles with shared corners.
 pub struct Welded {
@@ -171,20 +188,50 @@ fn check(mesh: &Welded) -> Result<(), MeshProblem> {
 }
 
 /// The form of a checked mesh: prisms if it has them, else a body.
-pub fn form(mesh: &Welded) -> super::Form {
+pub fn form(mesh: &Welded) -> Result<super::Form, MeshProblem> {
     if let Some(stack) = sliced(mesh) {
-        return super::Form::Prisms(stack);
+        return Ok(super::Form::Prisms(stack));
     }
     let surface = mesh.surface();
     let volume = mesh.volume();
     if convex(mesh)
         && let Some(body) = Body::convex(surface.clone(), volume)
     {
-        return super::Form::Body(body);
+        return Ok(super::Form::Body(body));
     }
+    if mesh.triangles.len() > MAX_DECOMPOSED {
+        return Err(MeshProblem::TooLargeToDecompose {
+            triangles: mesh.triangles.len(),
+        });
+    }
+    let key = {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        for p in &mesh.points {
+            p.map(f64::to_bits).hash(&mut h);
+        }
+        mesh.triangles.hash(&mut h);
+        h.finish()
+    };
+    let kept = DECOMPOSED.lock().ok().and_then(|d| d.get(&key).cloned());
+    let pieces = kept.unwrap_or_else(|| {
+        let pieces = decomposed(mesh);
+        if let Ok(mut d) = DECOMPOSED.lock() {
+            if d.len() >= KEPT {
+                d.clear();
+            }
+            d.insert(key, pieces.clone());
+        }
+        pieces
+    });
+    Ok(super::Form::Body(Body::new(pieces, surface, volume)))
+}
+
+/// parry's convex decomposition (V-HACD) of a mesh, as pieces.
+fn decomposed(mesh: &Welded) -> Vec<super::body::Piece> {
     let points: Vec<Point<f64>> = mesh.points.iter().map(|&p| p.into()).collect();
     let compound = SharedShape::convex_decomposition(&points, &mesh.triangles);
-    let pieces = match compound.as_compound() {
+    match compound.as_compound() {
         Some(c) => c
             .shapes()
             .iter()
@@ -197,8 +244,7 @@ pub fn form(mesh: &Welded) -> super::Form {
             shape: compound.clone(),
             at: parry3d_f64::math::Isometry::identity(),
         }],
-    };
-    super::Form::Body(Body::new(pieces, surface, volume))
+    }
 }
 
 /// The stack of a mesh whose every face is horizontal or vertical: between

@@ -348,6 +348,13 @@ fn mesh_error(problem: import::MeshProblem, file: &str, part: String, span: Span
         n => format!(", and {} other {what}s", n - 1),
     };
     match problem {
+        MeshProblem::TooLargeToDecompose { triangles } => GeomError::MeshTooLarge {
+            part,
+            file: printer_string(file),
+            triangles,
+            limit: import::MAX_DECOMPOSED,
+            span,
+        },
         MeshProblem::NotClosed { edges, a, b, faces } => {
             GeomError::MeshNotClosed {
                 part,
