@@ -91,7 +91,7 @@ pub fn has_errors(diagnostics: &[BoxedDiagnostic]) -> bool {
     diagnostics.iter().any(|d| is_error(d.as_ref()))
 }
 
-fn is_error(d: &dyn Diagnostic) -> bool {
+pub(crate) fn is_error(d: &dyn Diagnostic) -> bool {
     matches!(d.severity(), None | Some(Severity::Error))
 }
 

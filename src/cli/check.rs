@@ -33,7 +33,10 @@ pub(super) fn check(paths: &[String], format: Format) -> ExitCode {
                 None,
             ),
         };
-        let e = diags.iter().filter(|d| is_error(d.as_ref())).count();
+        let e = diags
+            .iter()
+            .filter(|d| diagnostics::is_error(d.as_ref()))
+            .count();
         errors += e;
         warnings += diags.len() - e;
         let bad = failing(&diags);
@@ -101,13 +104,6 @@ fn ok_line(name: &str, model: Option<&crate::sema::Model>) -> String {
         ),
         None => format!("{name}: ok (no program)"),
     }
-}
-
-fn is_error(d: &dyn miette::Diagnostic) -> bool {
-    !matches!(
-        d.severity(),
-        Some(miette::Severity::Warning | miette::Severity::Advice)
-    )
 }
 
 /// The files named: a file as it is (`-` is standard input), a directory as

@@ -185,15 +185,6 @@ impl Body {
     }
 }
 
-/// A pose (a position and a yaw) as parry's isometry.
-pub fn pose_iso(position: [f64; 3], yaw: f64) -> Isometry<f64> {
-    let [x, y, z] = position;
-    Isometry::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw),
-    )
-}
-
 /// The convex prisms of a stack: a slab whose polygons are all convex,
 /// without holes, is a prism per polygon (a disc, a box); any other is cut
 /// into triangles × its interval.

@@ -539,13 +539,11 @@ impl Server<'_> {
                 ..CompletionItem::default()
             })
             .collect();
-        items.extend(
-            ["mm", "cm", "m", "deg", "rad", "s", "ms"].map(|u| CompletionItem {
-                label: u.to_string(),
-                kind: Some(CompletionItemKind::UNIT),
-                ..CompletionItem::default()
-            }),
-        );
+        items.extend(crate::syntax::ast::BaseUnit::ALL.map(|u| CompletionItem {
+            label: u.symbol().to_string(),
+            kind: Some(CompletionItemKind::UNIT),
+            ..CompletionItem::default()
+        }));
         if let Some(doc) = self.doc(uri) {
             let mut seen = std::collections::HashSet::new();
             let declarations = doc
@@ -825,15 +823,11 @@ fn quantity_at(text: &str, offset: usize) -> Option<String> {
     let number: f64 = parts.next()?.as_str().parse().ok()?;
     let unit = parts.next()?.as_str().to_string();
     let (base, rate) = unit.split_once('/').unwrap_or((unit.as_str(), ""));
-    let scale = |u: &str| match u {
-        "mm" => Some((1e-3, "m")),
-        "cm" => Some((1e-2, "m")),
-        "m" => Some((1.0, "m")),
-        "deg" => Some((std::f64::consts::PI / 180.0, "rad")),
-        "rad" => Some((1.0, "rad")),
-        "s" => Some((1.0, "s")),
-        "ms" => Some((1e-3, "s")),
-        _ => None,
+    // The language's own units and factors (`sema::units`).
+    let scale = |u: &str| {
+        let b = crate::syntax::ast::BaseUnit::from_symbol(u)?;
+        let dimension = crate::sema::units::Dimension::of(b);
+        Some((crate::sema::units::factor(b), dimension.si_symbol()))
     };
     let (factor, si) = scale(base)?;
     let per = if rate.is_empty() {

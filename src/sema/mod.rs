@@ -14,7 +14,7 @@ mod params;
 mod program;
 mod robot;
 mod solids;
-mod units;
+pub(crate) mod units;
 mod urdf;
 mod workcell;
 

@@ -27,6 +27,15 @@ impl Dimension {
         self as usize
     }
 
+    /// The SI unit: `m`, `rad`, `s`.
+    pub(crate) fn si_symbol(self) -> &'static str {
+        match self {
+            Dimension::Length => "m",
+            Dimension::Angle => "rad",
+            Dimension::Time => "s",
+        }
+    }
+
     pub(crate) fn noun(self) -> &'static str {
         match self {
             Dimension::Length => "length",
@@ -89,7 +98,7 @@ impl Kind {
 }
 
 /// The factor that takes a value in `base` to SI.
-fn factor(base: BaseUnit) -> f64 {
+pub(crate) fn factor(base: BaseUnit) -> f64 {
     match base {
         BaseUnit::Millimetre | BaseUnit::Millisecond => 1e-3,
         BaseUnit::Centimetre => 1e-2,

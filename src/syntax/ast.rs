@@ -658,6 +658,21 @@ pub enum BaseUnit {
 }
 
 impl BaseUnit {
+    pub const ALL: [BaseUnit; 7] = [
+        BaseUnit::Millimetre,
+        BaseUnit::Centimetre,
+        BaseUnit::Metre,
+        BaseUnit::Degree,
+        BaseUnit::Radian,
+        BaseUnit::Second,
+        BaseUnit::Millisecond,
+    ];
+
+    /// The unit written `symbol` (`mm`, `deg`, …).
+    pub fn from_symbol(symbol: &str) -> Option<BaseUnit> {
+        BaseUnit::ALL.into_iter().find(|b| b.symbol() == symbol)
+    }
+
     pub fn symbol(self) -> &'static str {
         match self {
             BaseUnit::Millimetre => "mm",

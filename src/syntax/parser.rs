@@ -998,15 +998,8 @@ impl Builder<'_> {
 
     fn unit(&self, pair: Pair<'_, Rule>) -> Result<Unit> {
         let (base, rate) = pair.as_str().split_once('/').unwrap_or((pair.as_str(), ""));
-        let base = match base {
-            "mm" => BaseUnit::Millimetre,
-            "cm" => BaseUnit::Centimetre,
-            "m" => BaseUnit::Metre,
-            "deg" => BaseUnit::Degree,
-            "rad" => BaseUnit::Radian,
-            "s" => BaseUnit::Second,
-            "ms" => BaseUnit::Millisecond,
-            _ => return Err(unexpected(&pair, "a unit")),
+        let Some(base) = BaseUnit::from_symbol(base) else {
+            return Err(unexpected(&pair, "a unit"));
         };
         let per_second = match rate {
             "" => 0,
